@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Type II wall particles (Liu & Liu 2003, sec. 4.4.2; Liu, Chang & An 2009): ghosts mirrored across
+// the wall planes, carrying the fluid particle's mass, density and pressure and the mirrored velocity,
+// so kernel sums near a wall are complete.
+//
+//   x_g = x_i reflected across each plane within the support radius,  rho_g = rho_i,  p_g = p_i,
+//   v_g = v_i with its normal components reversed ("mirrored", the default), or
+//   v_g = -v_i ("opposite", Liu & Liu 2003's no-slip ghost).
+//
+// Why mirrored by default: with opposite ghosts the continuity sum sees v_ij = 2 v_i across the wall, so
+// a front running along the floor has ghosts behind it and none ahead and loses density until it
+// collapses (measured: the dam-break tip fell to rho = 59 kg/m^3 and the run blew up at t = 0.13 s).
+// Mirrored ghosts conserve the wall-normal flux exactly and leave the tangential slip to the viscous term.
+//
+// Corners: a particle within reach of planes on k different axes gets 2^k - 1 ghosts, one per non-empty
+// subset of those planes (reflection across the subset), which fills the corner region of a tank
+// (concave) exactly and the foot of an obstacle standing on the floor. On one axis only the nearest
+// plane counts. An obstacle face mirrors only particles whose projection falls on the face, so a convex
+// obstacle corner gets no ghosts from particles diagonally off it (a documented deficit: the kernel sum
+// there misses the corner's wedge).
+#pragma once
+
+#include <vector>
+
+#include "boundaries/wall_geometry.hpp"
+#include "particles/fluid_particles.hpp"
+
+namespace surge {
+
+enum class GhostVelocity { mirrored, opposite };
+
+template <int Dim>
+struct Ghosts {
+    std::vector<Vec<Dim>> x;
+    std::vector<Vec<Dim>> v;
+    std::vector<Index> source;  // fluid particle mirrored
+    std::vector<Index> body;    // body of the first plane of the subset
+
+    Index size() const { return static_cast<Index>(x.size()); }
+    void clear() {
+        x.clear();
+        v.clear();
+        source.clear();
+        body.clear();
+    }
+};
+
+template <int Dim>
+struct GhostMaker {
+    std::vector<MirrorPlane<Dim>> planes;
+    Real reach;  // support radius [m]
+    GhostVelocity velocity;
+
+    void make(const FluidParticles<Dim>& fluid, Ghosts<Dim>& out) const {
+        out.clear();
+        if (planes.empty()) return;
+        for (Index i = 0; i < fluid.size(); ++i) mirror_one(fluid.x[i], fluid.v[i], i, out);
+    }
+
+private:
+    void mirror_one(const Vec<Dim>& x, const Vec<Dim>& v, Index i, Ghosts<Dim>& out) const {
+        // Nearest plane in reach on each axis.
+        std::array<const MirrorPlane<Dim>*, Dim> near{};
+        std::array<Real, Dim> dist;
+        int k = 0;
+        for (const MirrorPlane<Dim>& pl : planes) {
+            const Real d = pl.distance(x);
+            if (d < 0.0 || d >= reach || !pl.covers(x)) continue;
+            if (near[pl.axis] == nullptr) ++k;
+            else if (d >= dist[pl.axis]) continue;
+            near[pl.axis] = &pl;
+            dist[pl.axis] = d;
+        }
+        if (k == 0) return;
+        std::array<const MirrorPlane<Dim>*, Dim> used{};
+        int n_used = 0;
+        for (int a = 0; a < Dim; ++a)
+            if (near[a]) used[n_used++] = near[a];
+        for (int subset = 1; subset < (1 << n_used); ++subset) {
+            Vec<Dim> xg = x;
+            Vec<Dim> vg = (velocity == GhostVelocity::opposite) ? Vec<Dim>(-v) : v;
+            Index body = -1;
+            for (int s = 0; s < n_used; ++s) {
+                if (!(subset & (1 << s))) continue;
+                const MirrorPlane<Dim>& pl = *used[s];
+                xg[pl.axis] = 2.0 * pl.position - xg[pl.axis];
+                if (velocity == GhostVelocity::mirrored) vg[pl.axis] = -vg[pl.axis];
+                if (body < 0) body = pl.body;
+            }
+            out.x.push_back(xg);
+            out.v.push_back(vg);
+            out.source.push_back(i);
+            out.body.push_back(body);
+        }
+    }
+};
+
+}  // namespace surge

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tait equation of state for weakly compressible water (Batchelor 1967; Monaghan 1994).
+//
+//   p = B ((rho / rho0)^gamma - 1),   B = rho0 c0^2 / gamma,   gamma = 7,
+//   c0 = sqrt(200 g H) by default (Liu, Chang & An 2009), H the initial water depth.
+//
+// Free-surface flag (Liu, Chang & An 2009 after Koshizuka et al.): a particle with rho < beta rho0
+// (beta = 0.95) is a free-surface particle and its pressure is set to zero.
+//
+// A flagged particle's density is held at beta rho0 (bounded_density). Once p = 0 nothing resists the
+// continuity equation's expansion of a free jet, and unbounded it ran to rho < 0 in the default dam
+// break at t = 0.18 s (the jet up the obstacle), where 1/rho terms then blew the run up.
+//
+// negative_pressure = false clips the tension the Tait law gives for beta rho0 < rho < rho0 to zero
+// (a scene choice): with the tension kept, that band pulls particles together and the default dam break
+// gained 17% of its total energy by t = 1 s; clipped, the energy stayed within 2%.
+#pragma once
+
+#include <cmath>
+
+#include "core/device.hpp"
+#include "core/vec.hpp"
+
+namespace surge {
+
+struct TaitParams {
+    Real reference_density;  // rho0 [kg/m^3]
+    Real sound_speed;        // c0 [m/s]
+    Real gamma;              // [-]
+    Real free_surface_ratio; // beta [-]; 0 switches the flag off
+    bool negative_pressure;  // keep the Tait law's tension below rho0 (true: the paper's baseline)
+};
+
+struct Tait {
+    TaitParams params;
+    Real B;  // [Pa]
+
+    explicit Tait(const TaitParams& p)
+        : params(p), B(p.reference_density * p.sound_speed * p.sound_speed / p.gamma) {}
+
+    SURGE_HD bool is_free_surface(Real rho) const { return rho <= params.free_surface_ratio * params.reference_density; }
+
+    SURGE_HD Real bounded_density(Real rho) const {
+        const Real floor = params.free_surface_ratio * params.reference_density;
+        return rho < floor ? floor : rho;
+    }
+
+    // Pressure as the Tait law gives it, without the free-surface rule.
+    SURGE_HD Real tait_pressure(Real rho) const {
+        return B * (std::pow(rho / params.reference_density, params.gamma) - 1.0);
+    }
+
+    SURGE_HD Real pressure(Real rho) const {
+        if (is_free_surface(rho)) return 0.0;
+        const Real p = tait_pressure(rho);
+        return (p < 0.0 && !params.negative_pressure) ? 0.0 : p;
+    }
+
+    SURGE_HD Real density(Real p) const {
+        return params.reference_density * std::pow(p / B + 1.0, 1.0 / params.gamma);
+    }
+
+    // Hydrostatic density at depth d below the surface: p = rho0 g d through the Tait law,
+    // so still water starts in equilibrium.
+    SURGE_HD Real hydrostatic_density(Real depth, Real g) const {
+        return density(params.reference_density * g * depth);
+    }
+
+    // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2).
+    SURGE_HD Real sound_speed(Real rho) const {
+        return params.sound_speed * std::pow(rho / params.reference_density, 0.5 * (params.gamma - 1.0));
+    }
+};
+
+}  // namespace surge

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Adaptive time step (Monaghan & Kos 1999; Monaghan 1992), the smallest of three limits:
+//
+//   dt_cfl   = C_cfl  h / (c0 + max_i |v_i|)       acoustic and advective signals
+//   dt_force = C_f    sqrt(h / max_i |a_i|)         accelerations
+//   dt_visc  = C_visc h^2 / nu                      explicit viscous diffusion
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/device.hpp"
+#include "core/vec.hpp"
+
+namespace surge {
+
+struct TimeStepLimits {
+    Real courant;   // C_cfl [-]
+    Real force;     // C_f [-]
+    Real viscous;   // C_visc [-]
+    Real h;         // [m]
+    Real c0;        // [m/s]
+    Real nu;        // [m^2/s]; 0: no viscous limit
+};
+
+struct TimeStepBounds {
+    Real cfl, force, viscous;
+    Real dt() const { return std::min({cfl, force, viscous}); }
+};
+
+inline TimeStepBounds time_step_bounds(const TimeStepLimits& l, Real max_speed, Real max_accel) {
+    constexpr Real inf = std::numeric_limits<Real>::infinity();
+    TimeStepBounds b;
+    b.cfl = l.courant * l.h / (l.c0 + max_speed);
+    b.force = max_accel > 0 ? l.force * std::sqrt(l.h / max_accel) : inf;
+    b.viscous = l.nu > 0 ? l.viscous * l.h * l.h / l.nu : inf;
+    return b;
+}
+
+}  // namespace surge

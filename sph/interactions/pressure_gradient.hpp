@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Symmetric pressure gradient (Monaghan 1992; Liu, Chang & An 2009, eq. 6, first term).
+//
+//   dv_i/dt = - sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij
+//
+// Antisymmetric in i <-> j, so m_i a_ij + m_j a_ji = 0: linear momentum is conserved pair by pair.
+#pragma once
+
+#include "interactions/pair.hpp"
+
+namespace surge {
+
+struct SymmetricPressureGradient {
+    template <int Dim>
+    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+        const Real coeff = q.p_i / (q.rho_i * q.rho_i) + q.p_j / (q.rho_j * q.rho_j);
+        acc.dv_dt -= q.m_j * coeff * q.grad_W;
+    }
+};
+
+}  // namespace surge

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// XSPH velocity correction (Monaghan 1989, J. Comput. Phys. 82:1; Liu, Chang & An 2009).
+//
+//   dx_i/dt = v_i + epsilon sum_j (m_j / rho_bar_ij) (v_j - v_i) W_ij,   rho_bar_ij = (rho_i + rho_j)/2
+//
+// Particles move with the smoothed velocity; the momentum equation still integrates v.
+#pragma once
+
+#include "interactions/pair.hpp"
+
+namespace surge {
+
+struct XsphMonaghan1989 {
+    Real epsilon;  // [-]
+
+    template <int Dim>
+    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+        const Real rho_bar = 0.5 * (q.rho_i + q.rho_j);
+        acc.xsph_dv -= epsilon * q.m_j / rho_bar * q.W * q.v_ij;
+    }
+};
+
+}  // namespace surge

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The run's output folder: refused when it holds anything, unless the user asked to overwrite.
+#pragma once
+
+#include <filesystem>
+
+namespace surge {
+
+// Creates `folder`; throws InputError when it exists and is not empty and `overwrite` is false.
+// With `overwrite`, removes what an earlier surge run wrote there (run.json, log, measurements/,
+// particles/) and nothing else.
+void prepare_output_folder(const std::filesystem::path& folder, bool overwrite);
+
+}  // namespace surge

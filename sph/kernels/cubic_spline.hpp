@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Cubic-spline kernel (Monaghan & Lattanzio 1985), the founding paper's kernel (Liu, Chang & An 2009).
+//
+//   W(r, h) = alpha_d (1 - 1.5 q^2 + 0.75 q^3)   0 <= q <= 1,   q = r / h
+//           = alpha_d (2 - q)^3 / 4              1 <  q <= 2
+//           = 0                                  q > 2
+//   alpha_d = 10 / (7 pi h^2) in 2D,  1 / (pi h^3) in 3D.   Support radius 2h.
+#pragma once
+
+#include <numbers>
+
+#include "core/device.hpp"
+#include "core/vec.hpp"
+
+namespace surge {
+
+template <int Dim>
+struct CubicSpline {
+    static constexpr const char* name = "cubic_spline";
+    Real h;
+    Real inv_h;
+    Real alpha_d;
+
+    explicit CubicSpline(Real smoothing_length)
+        : h(smoothing_length), inv_h(1.0 / smoothing_length), alpha_d(normalisation(smoothing_length)) {}
+
+    static Real normalisation(Real h) {
+        if constexpr (Dim == 2) return 10.0 / (7.0 * std::numbers::pi * h * h);
+        else return 1.0 / (std::numbers::pi * h * h * h);
+    }
+
+    SURGE_HD Real support_radius() const { return 2.0 * h; }
+
+    SURGE_HD Real W(Real r) const {
+        const Real q = r * inv_h;
+        if (q <= 1.0) return alpha_d * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        if (q <= 2.0) {
+            const Real s = 2.0 - q;
+            return 0.25 * alpha_d * s * s * s;
+        }
+        return 0.0;
+    }
+
+    SURGE_HD Real dW_dr(Real r) const {
+        const Real q = r * inv_h;
+        if (q <= 1.0) return alpha_d * inv_h * (-3.0 * q + 2.25 * q * q);
+        if (q <= 2.0) {
+            const Real s = 2.0 - q;
+            return -0.75 * alpha_d * inv_h * s * s;
+        }
+        return 0.0;
+    }
+};
+
+}  // namespace surge

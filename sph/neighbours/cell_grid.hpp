@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Uniform grid of cells whose side is at least the kernel support radius, so every neighbour of a
+// particle lies in its own cell or one of the 3^Dim - 1 cells around it.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "core/device.hpp"
+#include "core/vec.hpp"
+
+namespace surge {
+
+using Index = std::int32_t;
+
+template <int Dim>
+struct CellGrid {
+    Vec<Dim> origin;
+    Real cell_size;
+    Real inv_cell_size;
+    std::array<Index, Dim> dims;
+
+    // Covers [lo, hi] with cells of side >= min_cell_size.
+    static CellGrid covering(const Vec<Dim>& lo, const Vec<Dim>& hi, Real min_cell_size) {
+        CellGrid g;
+        g.origin = lo;
+        g.cell_size = min_cell_size;
+        g.inv_cell_size = 1.0 / min_cell_size;
+        for (int a = 0; a < Dim; ++a)
+            g.dims[a] = std::max<Index>(1, static_cast<Index>(std::ceil((hi[a] - lo[a]) * g.inv_cell_size)));
+        return g;
+    }
+
+    SURGE_HD Index cell_count() const {
+        Index n = 1;
+        for (int a = 0; a < Dim; ++a) n *= dims[a];
+        return n;
+    }
+
+    // floor, not a cast: a cast truncates toward zero and would put x = -0.3 cells into cell 0.
+    // Clamping keeps escaped particles searchable: it is monotone and never separates two
+    // particles closer than a cell by more than one cell.
+    SURGE_HD std::array<Index, Dim> coords(const Vec<Dim>& x) const {
+        std::array<Index, Dim> c;
+        for (int a = 0; a < Dim; ++a) {
+            const Real s = std::floor((x[a] - origin[a]) * inv_cell_size);
+            const Real clamped = std::min<Real>(std::max<Real>(s, 0.0), Real(dims[a] - 1));
+            c[a] = static_cast<Index>(clamped);
+        }
+        return c;
+    }
+
+    SURGE_HD Index linear(const std::array<Index, Dim>& c) const {
+        Index k = c[Dim - 1];
+        for (int a = Dim - 2; a >= 0; --a) k = k * dims[a] + c[a];
+        return k;
+    }
+
+    SURGE_HD Index cell_of(const Vec<Dim>& x) const { return linear(coords(x)); }
+};
+
+}  // namespace surge

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The set of physics a scene asked for, as types: one instantiation per combination, chosen once when
+// the solver is built (solver/build_solver.cpp). A term the scene leaves out is `Off` and costs nothing.
+#pragma once
+
+#include <type_traits>
+
+#include "eos/tait.hpp"
+#include "interactions/continuity.hpp"
+#include "interactions/lennard_jones_wall.hpp"
+#include "interactions/pair.hpp"
+#include "interactions/pressure_gradient.hpp"
+
+namespace surge {
+
+template <int Dim, class KernelT, class ViscosityT, class ArtificialViscosityT, class XsphT>
+struct Physics {
+    static constexpr int dim = Dim;
+    static constexpr bool needs_W = !std::is_same_v<XsphT, Off>;
+    using Kernel = KernelT;
+
+    KernelT kernel;
+    ViscosityT viscosity;
+    ArtificialViscosityT artificial_viscosity;
+    XsphT xsph;
+    Tait eos;
+    LennardJonesWall wall_force;
+    Vec<Dim> gravity;  // [m/s^2]
+
+    // Everything one neighbour j adds to particle i.
+    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+        ContinuityDensity{}.pair(acc, q);
+        SymmetricPressureGradient{}.pair(acc, q);
+        viscosity.pair(acc, q);
+        artificial_viscosity.pair(acc, q);
+        xsph.pair(acc, q);
+    }
+};
+
+}  // namespace surge

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Chooses the physics types once, from the scene, and runs the instantiated solver. Compiled once per
+// dimension (run_scene_2d.cpp, run_scene_3d.cpp).
+#pragma once
+
+#include <cmath>
+#include <variant>
+
+#include "interactions/artificial_viscosity.hpp"
+#include "interactions/laminar_viscosity.hpp"
+#include "interactions/xsph.hpp"
+#include "kernels/cubic_spline.hpp"
+#include "kernels/wendland_c2.hpp"
+#include "solver/physics.hpp"
+#include "solver/run_loop.hpp"
+#include "solver/run_scene.hpp"
+#include "solver/simulation.hpp"
+#include "surge_version.hpp"
+
+namespace surge {
+
+template <int Dim>
+using KernelChoice = std::variant<CubicSpline<Dim>, WendlandC2<Dim>>;
+using ViscosityChoice = std::variant<Off, LaminarViscosityLoShao2002>;
+using ArtificialViscosityChoice = std::variant<Off, ArtificialViscosityMonaghan1992>;
+using XsphChoice = std::variant<Off, XsphMonaghan1989>;
+
+template <int Dim>
+RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
+    const PhysicsChoice& ph = scene.physics;
+    const double dx = scene.particle_spacing;
+    const double h = ph.smoothing_length_ratio * dx;
+    const double g = scene.gravity;
+    const double H = initial_depth(scene);
+    const double c0 = ph.sound_speed.value_or(std::sqrt(200.0 * g * H));
+    const double eta2 = 0.01 * h * h;
+    const Tait eos(TaitParams{scene.density, c0, ph.gamma, ph.free_surface_ratio, ph.negative_pressure});
+
+    InitialState<Dim> init = build_initial_state<Dim>(scene, eos);
+
+    GhostMaker<Dim> ghosts;
+    ghosts.reach = 2.0 * h;
+    ghosts.velocity = ph.ghosts == GhostKind::opposite_velocity ? GhostVelocity::opposite : GhostVelocity::mirrored;
+    if (ph.ghosts != GhostKind::none) ghosts.planes = mirror_planes(init.bodies);
+
+    const LennardJonesWall lj{ph.wall_strength.value_or(5.0 * g * H), ph.wall_r0.value_or(dx)};
+    const TimeStepLimits limits{scene.time_stepping.courant, scene.time_stepping.force,
+                                scene.time_stepping.viscous, h, c0,
+                                ph.viscosity == ViscosityKind::none ? 0.0 : scene.kinematic_viscosity};
+    RunContext<Dim> ctx;
+    ctx.tank = init.bodies.front().box;
+    ctx.diagnostics = DiagnosticsParams{scene.density, g, dx, scene.open_top};
+    ctx.min_dt = 1e-3 * limits.courant * h / c0;
+    ctx.engine_version = SURGE_VERSION;
+
+    Vec<Dim> gravity = Vec<Dim>::Zero();
+    gravity[Dim - 1] = -g;
+
+    KernelChoice<Dim> kernel = ph.kernel == KernelKind::wendland_c2 ? KernelChoice<Dim>(WendlandC2<Dim>(h))
+                                                                    : KernelChoice<Dim>(CubicSpline<Dim>(h));
+    ViscosityChoice viscosity = Off{};
+    if (ph.viscosity == ViscosityKind::lo_shao_2002)
+        viscosity = LaminarViscosityLoShao2002{scene.kinematic_viscosity, eta2};
+    ArtificialViscosityChoice av = Off{};
+    if (ph.artificial_viscosity)
+        av = ArtificialViscosityMonaghan1992{ph.artificial_viscosity->alpha, ph.artificial_viscosity->beta, c0, h, eta2};
+    XsphChoice xsph = Off{};
+    if (ph.xsph_epsilon) xsph = XsphMonaghan1989{*ph.xsph_epsilon};
+
+    if (opts.log) {
+        auto& log = *opts.log;
+        log << "surge " << SURGE_VERSION << ": scene " << scene.name << " (" << Dim << "D), dx = " << dx
+            << " m, h = " << h << " m, c0 = " << c0 << " m/s (H = " << H << " m), B = " << eos.B << " Pa\n";
+        for (const std::string& note : init.notes) log << "  " << note << "\n";
+        log << "  " << init.fluid.size() << " fluid particles, " << init.walls.x.size() << " wall particles (Type I)"
+            << (ghosts.planes.empty() ? ", no ghosts" : ", mirror ghosts (Type II)") << "\n";
+    }
+
+    return std::visit(
+        [&](const auto& k, const auto& v, const auto& a, const auto& x) {
+            using P = Physics<Dim, std::decay_t<decltype(k)>, std::decay_t<decltype(v)>,
+                              std::decay_t<decltype(a)>, std::decay_t<decltype(x)>>;
+            P phys{k, v, a, x, eos, lj, gravity};
+            Simulation<P> sim(phys, std::move(init), ghosts, limits);
+            return RunLoop<Simulation<P>>(sim, scene, opts, ctx).run();
+        },
+        kernel, viscosity, av, xsph);
+}
+
+}  // namespace surge
