@@ -1,1 +1,22 @@
-# tests
+# SPDX-License-Identifier: BSD-3-Clause
+include(GoogleTest)
+
+add_executable(surge_tests
+  test_kernels.cpp
+  test_tait.cpp
+  test_cell_list.cpp
+  test_pair_terms.cpp
+  test_ghosts.cpp
+  test_scene_errors.cpp
+  test_vtk_output.cpp
+  test_runs.cpp
+  test_dam_break_front.cpp
+)
+target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_include_directories(surge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(surge_tests PRIVATE
+  SURGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SURGE_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+vtk_module_autoinit(TARGETS surge_tests MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# One CTest entry per test, so `ctest -j` spreads them over the cores.
+gtest_discover_tests(surge_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)

@@ -22,12 +22,13 @@ struct CellGrid {
     Real inv_cell_size;
     std::array<Index, Dim> dims;
 
-    // Covers [lo, hi] with cells of side >= min_cell_size.
-    static CellGrid covering(const Vec<Dim>& lo, const Vec<Dim>& hi, Real min_cell_size) {
+    // Covers [lo, hi] with cells a little larger than the search radius: with cells of exactly the
+    // radius, rounding in (x - origin) / size can put two particles one radius apart two cells apart.
+    static CellGrid covering(const Vec<Dim>& lo, const Vec<Dim>& hi, Real search_radius) {
         CellGrid g;
         g.origin = lo;
-        g.cell_size = min_cell_size;
-        g.inv_cell_size = 1.0 / min_cell_size;
+        g.cell_size = search_radius * (1.0 + 1e-9);
+        g.inv_cell_size = 1.0 / g.cell_size;
         for (int a = 0; a < Dim; ++a)
             g.dims[a] = std::max<Index>(1, static_cast<Index>(std::ceil((hi[a] - lo[a]) * g.inv_cell_size)));
         return g;

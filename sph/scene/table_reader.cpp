@@ -35,7 +35,8 @@ std::string TableReader::dotted(std::string_view key) const {
 std::string TableReader::where(const toml::node* node) const {
     const toml::source_region* src = node ? &node->source() : &table_.source();
     std::ostringstream s;
-    if (src->path && *src->path == "--set") return "command line --set";
+    // Nodes copied in from --set lose their source; nodes read from the file always have a line.
+    if ((src->path && *src->path == "--set") || (node && src->begin.line == 0)) return "command line --set";
     s << file_;
     if (src->begin.line > 0) s << ":" << src->begin.line;
     return s.str();

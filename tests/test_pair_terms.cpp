@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Pair terms: what j adds to i and what i adds to j conserve linear momentum to round-off
+// (m_i a_ij + m_j a_ji = 0), continuity is symmetric, and Physics::pair is the sum of its terms.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "interactions/artificial_viscosity.hpp"
+#include "interactions/laminar_viscosity.hpp"
+#include "interactions/xsph.hpp"
+#include "kernels/cubic_spline.hpp"
+#include "solver/physics.hpp"
+
+namespace surge {
+namespace {
+
+struct TwoParticles {
+    Vec<2> x_i, x_j, v_i, v_j;
+    double m_i, m_j, rho_i, rho_j, p_i, p_j;
+};
+
+// The pair as seen from i (neighbour j) or, with `swap`, from j (neighbour i).
+Pair<2> pair_of(const TwoParticles& s, const CubicSpline<2>& k, bool swap) {
+    Pair<2> q;
+    q.r_ij = swap ? Vec<2>(s.x_j - s.x_i) : Vec<2>(s.x_i - s.x_j);
+    q.v_ij = swap ? Vec<2>(s.v_j - s.v_i) : Vec<2>(s.v_i - s.v_j);
+    q.r2 = q.r_ij.squaredNorm();
+    const double r = std::sqrt(q.r2);
+    q.grad_W = k.dW_dr(r) / r * q.r_ij;
+    q.W = k.W(r);
+    q.m_j = swap ? s.m_i : s.m_j;
+    q.rho_i = swap ? s.rho_j : s.rho_i;
+    q.rho_j = swap ? s.rho_i : s.rho_j;
+    q.p_i = swap ? s.p_j : s.p_i;
+    q.p_j = swap ? s.p_i : s.p_j;
+    return q;
+}
+
+std::vector<TwoParticles> random_pairs(int n) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<TwoParticles> out;
+    for (int k = 0; k < n; ++k) {
+        TwoParticles s;
+        s.x_i = Vec<2>(0, 0);
+        s.x_j = Vec<2>(0.012 * u(rng), 0.012 * u(rng));
+        s.v_i = Vec<2>(u(rng), u(rng));
+        s.v_j = Vec<2>(u(rng), u(rng));
+        s.m_i = 0.04 * (1.2 + u(rng) * 0.1);
+        s.m_j = 0.04 * (1.2 + u(rng) * 0.1);
+        s.rho_i = 1000 * (1 + 0.02 * u(rng));
+        s.rho_j = 1000 * (1 + 0.02 * u(rng));
+        s.p_i = 2000 * u(rng);
+        s.p_j = 2000 * u(rng);
+        out.push_back(s);
+    }
+    return out;
+}
+
+template <class Term>
+void expect_momentum_conserved(const Term& term) {
+    const CubicSpline<2> k(0.0065);
+    int checked = 0, active = 0;
+    for (const TwoParticles& s : random_pairs(200)) {
+        if ((s.x_i - s.x_j).norm() >= k.support_radius() || (s.x_i - s.x_j).norm() == 0) continue;
+        FluidRates<2> on_i, on_j;
+        term.pair(on_i, pair_of(s, k, false));
+        term.pair(on_j, pair_of(s, k, true));
+        const Vec<2> total = s.m_i * on_i.dv_dt + s.m_j * on_j.dv_dt;
+        const double scale = s.m_i * on_i.dv_dt.norm() + 1e-300;
+        EXPECT_LT(total.norm(), 1e-12 * scale);
+        if (on_i.dv_dt.norm() > 0) ++active;  // artificial viscosity acts on approaching pairs only
+        ++checked;
+    }
+    EXPECT_GT(checked, 50);
+    EXPECT_GT(active, checked / 4) << "the term did nothing on most pairs";
+}
+
+TEST(PairTerms, PressureGradientConservesMomentum) { expect_momentum_conserved(SymmetricPressureGradient{}); }
+TEST(PairTerms, LoShaoViscosityConservesMomentum) {
+    expect_momentum_conserved(LaminarViscosityLoShao2002{1e-6, 0.01 * 0.0065 * 0.0065});
+}
+TEST(PairTerms, ArtificialViscosityConservesMomentum) {
+    expect_momentum_conserved(ArtificialViscosityMonaghan1992{0.1, 0.2, 24.0, 0.0065, 0.01 * 0.0065 * 0.0065});
+}
+
+TEST(PairTerms, XsphCorrectionConservesMomentum) {
+    const CubicSpline<2> k(0.0065);
+    const XsphMonaghan1989 xsph{0.5};
+    for (const TwoParticles& s : random_pairs(50)) {
+        FluidRates<2> on_i, on_j;
+        xsph.pair(on_i, pair_of(s, k, false));
+        xsph.pair(on_j, pair_of(s, k, true));
+        EXPECT_LT((s.m_i * on_i.xsph_dv + s.m_j * on_j.xsph_dv).norm(), 1e-15);
+    }
+}
+
+TEST(PairTerms, ContinuityIsSymmetric) {
+    const CubicSpline<2> k(0.0065);
+    for (const TwoParticles& s : random_pairs(50)) {
+        FluidRates<2> on_i, on_j;
+        ContinuityDensity{}.pair(on_i, pair_of(s, k, false));
+        ContinuityDensity{}.pair(on_j, pair_of(s, k, true));
+        // drho_i / m_j = drho_j / m_i = v_ij . grad W_ij
+        EXPECT_NEAR(on_i.drho_dt / s.m_j, on_j.drho_dt / s.m_i, 1e-9 * (std::abs(on_i.drho_dt / s.m_j) + 1e-30));
+    }
+}
+
+TEST(PairTerms, PhysicsPairIsTheSumOfItsTerms) {
+    const CubicSpline<2> k(0.0065);
+    const LaminarViscosityLoShao2002 visc{1e-6, 0.01 * 0.0065 * 0.0065};
+    const XsphMonaghan1989 xsph{0.5};
+    const Tait eos(TaitParams{1000, 24, 7, 0.95, true});
+    using P = Physics<2, CubicSpline<2>, LaminarViscosityLoShao2002, Off, XsphMonaghan1989>;
+    const P phys{k, visc, Off{}, xsph, eos, LennardJonesWall{1, 1}, Vec<2>::Zero()};
+    for (const TwoParticles& s : random_pairs(20)) {
+        const Pair<2> q = pair_of(s, k, false);
+        FluidRates<2> whole, parts;
+        phys.pair(whole, q);
+        ContinuityDensity{}.pair(parts, q);
+        SymmetricPressureGradient{}.pair(parts, q);
+        visc.pair(parts, q);
+        xsph.pair(parts, q);
+        EXPECT_EQ(whole.dv_dt, parts.dv_dt);
+        EXPECT_EQ(whole.drho_dt, parts.drho_dt);
+        EXPECT_EQ(whole.xsph_dv, parts.xsph_dv);
+    }
+}
+
+TEST(PairTerms, LennardJonesRepelsInsideCutoffOnly) {
+    const LennardJonesWall lj{14.7, 0.004};
+    const Vec<2> near(0.0, 0.003), at(0.0, 0.004), far(0.0, 0.006);
+    EXPECT_GT(lj.acceleration(near, near.squaredNorm())[1], 0.0);
+    EXPECT_NEAR(lj.acceleration(at, at.squaredNorm())[1], 0.0, 1e-9);
+    EXPECT_EQ(lj.acceleration(far, far.squaredNorm())[1], 0.0);
+}
+
+}  // namespace
+}  // namespace surge

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every kind of scene error gives a message naming the file, the line, the key and what was expected.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "core/error.hpp"
+#include "scene/scene.hpp"
+#include "solver/run_scene.hpp"
+#include "support/paths.hpp"
+
+namespace surge {
+namespace {
+
+const char* valid = R"(dimensions = 2
+particle_spacing = 0.01
+end_time = 0.1
+[tank]
+size = [1.0, 0.5]
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.2, 0.2]
+[[obstacle]]
+name = "block"
+min = [0.5, 0.0]
+max = [0.6, 0.1]
+[walls.ghosts]
+)";
+
+std::filesystem::path write_scene(const std::string& name, const std::string& text) {
+    const auto dir = test::fresh_output("scene_errors_" + name);
+    std::filesystem::create_directories(dir);
+    const auto file = dir / (name + ".toml");
+    std::ofstream(file) << text;
+    return file;
+}
+
+// The message of the InputError that reading `text` (with overrides) raises.
+std::string error_of(const std::string& name, const std::string& text, const std::vector<std::string>& sets = {}) {
+    const auto file = write_scene(name, text);
+    try {
+        read_scene(file, sets);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "no error for scene " << name;
+    return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+}
+
+TEST(SceneErrors, ValidSceneReads) {
+    const Scene s = read_scene(write_scene("valid", valid));
+    EXPECT_EQ(s.dimensions, 2);
+    EXPECT_EQ(s.obstacles.size(), 1u);
+    EXPECT_EQ(s.physics.ghosts, GhostKind::mirrored_velocity);
+    EXPECT_FALSE(s.physics.xsph_epsilon.has_value());  // not declared: off
+}
+
+TEST(SceneErrors, UnknownKeyNamesFileLineKeyAndTheKnownKeys) {
+    const std::string m = error_of("unknown", "particle_spaceing = 0.01\n" + std::string(valid));
+    EXPECT_TRUE(std::regex_search(m, std::regex("unknown\\.toml:1: unknown key 'particle_spaceing'"))) << m;
+    EXPECT_NE(m.find("particle_spacing"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, UnknownNestedKey) {
+    const std::string m = error_of("nested", replace(valid, "[walls.ghosts]\n", "[walls.ghosts]\nvelocty = \"mirrored\"\n"));
+    EXPECT_NE(m.find("nested.toml:14: unknown key 'walls.ghosts.velocty'"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, WrongTypeSaysWhatWasExpected) {
+    const std::string m = error_of("type", replace(valid, "particle_spacing = 0.01", "particle_spacing = \"fine\""));
+    EXPECT_NE(m.find("type.toml:2: key 'particle_spacing': expected a number [m], got text"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, MissingRequiredKey) {
+    const std::string m = error_of("missing", replace(valid, "end_time = 0.1\n", ""));
+    EXPECT_NE(m.find("key 'end_time': missing; expected a number [s]"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, WordNotInTheList) {
+    const std::string m = error_of("word", std::string(valid) + "[kernel]\ntype = \"gaussian\"\n");
+    EXPECT_NE(m.find("key 'kernel.type': expected one of \"cubic_spline\", \"wendland_c2\", got \"gaussian\""),
+              std::string::npos) << m;
+}
+
+TEST(SceneErrors, ArrayOfTheWrongLength) {
+    const std::string m = error_of("length", replace(valid, "size = [1.0, 0.5]", "size = [1.0, 0.5, 0.3]"));
+    EXPECT_NE(m.find("key 'tank.size': expected an array of 2 numbers [m]"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, SyntaxErrorNamesTheLine) {
+    const std::string m = error_of("syntax", replace(valid, "end_time = 0.1", "end_time = = 0.1"));
+    EXPECT_NE(m.find("syntax.toml:3:"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, FluidOutsideTheTank) {
+    const std::string m = error_of("outside", replace(valid, "max = [0.2, 0.2]", "max = [0.2, 0.7]"));
+    EXPECT_NE(m.find("reaches outside the tank"), std::string::npos) << m;
+    EXPECT_NE(m.find("key 'fluid'"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, FluidOverlappingAnObstacle) {
+    const std::string m = error_of("overlap", replace(valid, "max = [0.2, 0.2]", "max = [0.55, 0.2]"));
+    EXPECT_NE(m.find("overlaps obstacle 'block'"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, SpacingTooCoarseForAnObstacle) {
+    const std::string m = error_of("coarse", valid, {"particle_spacing=0.05"});
+    EXPECT_NE(m.find("obstacle 'block'"), std::string::npos) << m;
+    EXPECT_NE(m.find("narrower than the kernel support"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, NoWallModel) {
+    const std::string m = error_of("nowalls", replace(valid, "[walls.ghosts]\n", ""));
+    EXPECT_NE(m.find("no wall model"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, OutOfRangeValue) {
+    const std::string m = error_of("range", std::string(valid) + "[xsph]\nepsilon = 2.0\n");
+    EXPECT_NE(m.find("key 'xsph.epsilon': expected 0 < epsilon <= 1"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, CommandLineOverrides) {
+    EXPECT_NE(error_of("set1", valid, {"particle_spacing"}).find("expected key=value"), std::string::npos);
+    EXPECT_NE(error_of("set2", valid, {"tank.size.x=1"}).find("'size' is not a table"), std::string::npos);
+    const std::string m = error_of("set3", valid, {"end_time=soon"});
+    EXPECT_NE(m.find("command line --set: key 'end_time': expected a number [s], got text"), std::string::npos) << m;
+    const Scene s = read_scene(write_scene("set4", valid), {"particle_spacing=0.005", "kernel.type=wendland_c2"});
+    EXPECT_EQ(s.particle_spacing, 0.005);
+    EXPECT_EQ(s.physics.kernel, KernelKind::wendland_c2);
+}
+
+TEST(SceneErrors, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
+    const Scene s = read_scene(write_scene("folder", valid), {"end_time=0.001"});
+    const auto out = test::fresh_output("scene_errors_folder_run");
+    std::filesystem::create_directories(out);
+    std::ofstream(out / "run.json") << "{}";
+    std::ofstream(out / "notes.txt") << "mine";
+    RunOptions opts;
+    opts.output = out;
+    opts.write_particles = false;
+    try {
+        run_scene(s, opts);
+        ADD_FAILURE() << "a non-empty folder was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--overwrite"), std::string::npos) << e.what();
+    }
+    opts.overwrite = true;
+    run_scene(s, opts);
+    EXPECT_TRUE(std::filesystem::exists(out / "notes.txt"));  // not ours: left alone
+    EXPECT_GT(std::filesystem::file_size(out / "run.json"), 10u);
+}
+
+}  // namespace
+}  // namespace surge

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tait equation of state: round trip, hydrostatic density, free-surface rule and density floor.
+#include <gtest/gtest.h>
+
+#include "eos/tait.hpp"
+
+namespace surge {
+namespace {
+
+Tait water(double beta = 0.95, bool tension = true) { return Tait(TaitParams{1000.0, 24.0, 7.0, beta, tension}); }
+
+TEST(Tait, PressureDensityRoundTrip) {
+    const Tait eos = water(0.0);
+    for (double rho : {960.0, 999.0, 1000.0, 1003.0, 1050.0}) EXPECT_NEAR(eos.density(eos.pressure(rho)), rho, 1e-9);
+    EXPECT_DOUBLE_EQ(eos.B, 1000.0 * 24.0 * 24.0 / 7.0);
+    EXPECT_DOUBLE_EQ(eos.pressure(1000.0), 0.0);
+}
+
+TEST(Tait, HydrostaticDensityGivesRhoGDepth) {
+    const Tait eos = water();
+    for (double depth : {0.01, 0.1, 0.3}) EXPECT_NEAR(eos.pressure(eos.hydrostatic_density(depth, 9.81)), 1000.0 * 9.81 * depth, 1e-6);
+}
+
+TEST(Tait, FreeSurfaceParticlesHaveZeroPressureAndAFloorDensity) {
+    const Tait eos = water(0.95);
+    EXPECT_TRUE(eos.is_free_surface(940.0));
+    EXPECT_FALSE(eos.is_free_surface(960.0));
+    EXPECT_EQ(eos.pressure(940.0), 0.0);
+    EXPECT_LT(eos.pressure(960.0), 0.0);  // the paper's Tait tension between beta rho0 and rho0
+    EXPECT_EQ(eos.bounded_density(100.0), 950.0);
+    EXPECT_TRUE(eos.is_free_surface(eos.bounded_density(100.0)));
+    EXPECT_EQ(eos.bounded_density(1010.0), 1010.0);
+}
+
+TEST(Tait, ClippedTensionIsZeroBelowRho0) {
+    const Tait eos = water(0.95, false);
+    EXPECT_EQ(eos.pressure(960.0), 0.0);
+    EXPECT_GT(eos.pressure(1001.0), 0.0);
+}
+
+}  // namespace
+}  // namespace surge
