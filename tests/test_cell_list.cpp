@@ -35,16 +35,16 @@ std::set<std::pair<Index, Index>> with_cells(const std::vector<Vec<Dim>>& x, dou
 }
 
 template <int Dim>
-void check(int n, bool on_edges) {
+void check(int n, bool on_edges, int subdivisions) {
     std::mt19937 rng(42 + Dim);
     const double radius = 0.1;
     std::uniform_real_distribution<double> u(-0.05, 1.0);  // some particles outside the grid: clamped
-    std::uniform_int_distribution<int> node(0, 10);
+    std::uniform_int_distribution<int> node(0, 20);
     std::vector<Vec<Dim>> x(n);
     for (auto& p : x)
-        for (int a = 0; a < Dim; ++a) p[a] = on_edges ? node(rng) * radius : u(rng);
-    const auto g = CellGrid<Dim>::covering(Vec<Dim>::Zero(), Vec<Dim>::Constant(0.95), on_edges ? radius * (1.0 + 1e-12) : radius);
-    // On a lattice of spacing `radius`, pairs exactly one radius apart decide whether edges are handled.
+        for (int a = 0; a < Dim; ++a) p[a] = on_edges ? node(rng) * 0.5 * radius : u(rng);  // every cell edge
+    const auto g = CellGrid<Dim>::covering(Vec<Dim>::Zero(), Vec<Dim>::Constant(0.95), on_edges ? radius * (1.0 + 1e-12) : radius, subdivisions);
+    // On a lattice of spacing radius / 2, pairs exactly one radius apart decide whether edges are handled.
     const double search = on_edges ? radius * (1.0 + 1e-12) : radius;
     const auto expected = brute_force(x, search);
     const auto found = with_cells(x, search, g);
@@ -52,10 +52,22 @@ void check(int n, bool on_edges) {
     EXPECT_EQ(found, expected);
 }
 
-TEST(CellList, MatchesBruteForceRandom2D) { check<2>(1500, false); }
-TEST(CellList, MatchesBruteForceRandom3D) { check<3>(1500, false); }
-TEST(CellList, MatchesBruteForceOnCellEdges2D) { check<2>(400, true); }
-TEST(CellList, MatchesBruteForceOnCellEdges3D) { check<3>(800, true); }
+TEST(CellList, MatchesBruteForceRandom2D) {
+    check<2>(1500, false, 1);
+    check<2>(1500, false, 2);
+}
+TEST(CellList, MatchesBruteForceRandom3D) {
+    check<3>(1500, false, 1);
+    check<3>(1500, false, 2);
+}
+TEST(CellList, MatchesBruteForceOnCellEdges2D) {
+    check<2>(400, true, 1);
+    check<2>(400, true, 2);
+}
+TEST(CellList, MatchesBruteForceOnCellEdges3D) {
+    check<3>(800, true, 1);
+    check<3>(800, true, 2);
+}
 
 TEST(CellList, OrderIsAPermutationSortedByCell) {
     std::mt19937 rng(7);

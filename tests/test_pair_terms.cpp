@@ -33,6 +33,8 @@ Pair<2> pair_of(const TwoParticles& s, const CubicSpline<2>& k, bool swap) {
     q.rho_j = swap ? s.rho_i : s.rho_j;
     q.p_i = swap ? s.p_j : s.p_i;
     q.p_j = swap ? s.p_i : s.p_j;
+    q.p_rho2_i = q.p_i / (q.rho_i * q.rho_i);
+    q.p_rho2_j = q.p_j / (q.rho_j * q.rho_j);
     return q;
 }
 

@@ -20,6 +20,7 @@ struct Pair {
     Real m_j;
     Real rho_i, rho_j;
     Real p_i, p_j;
+    Real p_rho2_i, p_rho2_j;  // p / rho^2, computed once per particle rather than per pair
 };
 
 // Rates of one fluid particle, summed over its neighbours.

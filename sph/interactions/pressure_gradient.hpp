@@ -13,7 +13,7 @@ namespace surge {
 struct SymmetricPressureGradient {
     template <int Dim>
     SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        const Real coeff = q.p_i / (q.rho_i * q.rho_i) + q.p_j / (q.rho_j * q.rho_j);
+        const Real coeff = q.p_rho2_i + q.p_rho2_j;  // p_i / rho_i^2 + p_j / rho_j^2
         acc.dv_dt -= q.m_j * coeff * q.grad_W;
     }
 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Uniform grid of cells whose side is at least the kernel support radius, so every neighbour of a
-// particle lies in its own cell or one of the 3^Dim - 1 cells around it.
+// Uniform grid of cells of side search_radius / subdivisions, so every neighbour of a particle lies
+// within `reach` = subdivisions cells of its own on each axis. Two subdivisions (cells of h for a 2h
+// support) scan 5^Dim cells of h^Dim instead of 3^Dim of (2h)^Dim: 31% fewer candidates in 2D, 42% in 3D.
 #pragma once
 
 #include <algorithm>
@@ -20,14 +21,16 @@ struct CellGrid {
     Vec<Dim> origin;
     Real cell_size;
     Real inv_cell_size;
+    Index reach;  // cells to scan on each side
     std::array<Index, Dim> dims;
 
-    // Covers [lo, hi] with cells a little larger than the search radius: with cells of exactly the
-    // radius, rounding in (x - origin) / size can put two particles one radius apart two cells apart.
-    static CellGrid covering(const Vec<Dim>& lo, const Vec<Dim>& hi, Real search_radius) {
+    // Covers [lo, hi]. Cells are a little larger than radius / subdivisions: with exactly that size,
+    // rounding in (x - origin) / size could put two particles one radius apart reach + 1 cells apart.
+    static CellGrid covering(const Vec<Dim>& lo, const Vec<Dim>& hi, Real search_radius, int subdivisions = 2) {
         CellGrid g;
         g.origin = lo;
-        g.cell_size = search_radius * (1.0 + 1e-9);
+        g.reach = subdivisions;
+        g.cell_size = search_radius / subdivisions * (1.0 + 1e-9);
         g.inv_cell_size = 1.0 / g.cell_size;
         for (int a = 0; a < Dim; ++a)
             g.dims[a] = std::max<Index>(1, static_cast<Index>(std::ceil((hi[a] - lo[a]) * g.inv_cell_size)));

@@ -37,14 +37,14 @@ public:
     const std::vector<Index>& order() const { return order_; }
     const std::vector<Index>& cell_start() const { return cell_start_; }
 
-    // Calls f(k) for every sorted slot k in the cells around x (k indexes data stored in order()).
+    // Calls f(k) for every sorted slot k in the cells within reach of x (k indexes data stored in order()).
     template <class F>
     void for_each_candidate(const Vec<Dim>& x, F&& f) const {
         const auto c = grid_.coords(x);
         std::array<Index, Dim> lo, hi;
         for (int a = 0; a < Dim; ++a) {
-            lo[a] = c[a] > 0 ? c[a] - 1 : 0;
-            hi[a] = c[a] + 1 < grid_.dims[a] ? c[a] + 1 : c[a];
+            lo[a] = c[a] >= grid_.reach ? c[a] - grid_.reach : 0;
+            hi[a] = c[a] + grid_.reach < grid_.dims[a] ? c[a] + grid_.reach : grid_.dims[a] - 1;
         }
         if constexpr (Dim == 2) {
             for (Index cy = lo[1]; cy <= hi[1]; ++cy) {

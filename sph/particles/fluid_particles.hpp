@@ -57,9 +57,11 @@ struct SourceBlock {
     std::vector<Real> rho;
     std::vector<Real> p;
     std::vector<Real> m;
-    std::vector<Index> body;  // -1 for fluid, else the wall body whose ghost this is
+    std::vector<Real> p_rho2;  // p / rho^2 [m^5/(kg s^2)]
+    std::vector<Index> body;   // -1 for fluid, else the wall body whose ghost this is
 
     void resize(std::size_t n) {
+        p_rho2.resize(n);
         x.resize(n);
         v.resize(n);
         rho.resize(n);

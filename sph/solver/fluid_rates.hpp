@@ -13,6 +13,7 @@ template <int Dim>
 struct ParticleRef {
     Vec<Dim> x, v;
     Real rho, p;
+    Real p_rho2;  // p / rho^2
 };
 
 template <class PhysicsT, int Dim = PhysicsT::dim>
@@ -31,6 +32,8 @@ SURGE_HD Pair<Dim> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, co
     q.rho_j = s.rho[j];
     q.p_i = i.p;
     q.p_j = s.p[j];
+    q.p_rho2_i = i.p_rho2;
+    q.p_rho2_j = s.p_rho2[j];
     return q;
 }
 

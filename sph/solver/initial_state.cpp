@@ -23,12 +23,14 @@ void fill_block(const Scene& s, const FluidBlock& b, const Tait& eos, InitialSta
     std::array<int, Dim> n;
     long total = 1;
     for (int a = 0; a < Dim; ++a) {
-        n[a] = std::max(1, static_cast<int>(std::lround((b.hi[a] - b.lo[a]) / dx)));
+        // Whole spacings that fit: rounding up could push particles into a wall, an obstacle or
+        // another block, so the lattice never exceeds the declared block.
+        n[a] = std::max(1, static_cast<int>(std::floor((b.hi[a] - b.lo[a]) / dx + 1e-9)));
         total *= n[a];
     }
     const double volume = std::pow(dx, Dim);
-    // Particles sit at cell centres of a lattice of spacing dx, so the first layer is dx/2 from a wall
-    // and the block's volume is n * dx per axis.
+    // Particles sit at cell centres of a lattice of spacing dx starting at the block's lower corner, so
+    // the first layer is dx/2 from a wall and the block's volume is n * dx per axis.
     for (long flat = 0; flat < total; ++flat) {
         long rest = flat;
         Vec<Dim> x;
@@ -45,7 +47,7 @@ void fill_block(const Scene& s, const FluidBlock& b, const Tait& eos, InitialSta
     for (int a = 0; a < Dim; ++a) {
         const double actual = n[a] * dx, asked = b.hi[a] - b.lo[a];
         if (std::abs(actual - asked) > 1e-9)
-            note << "; " << "xyz"[a] << " extent " << actual << " m (asked " << asked << " m, rounded to whole spacings)";
+            note << "; " << "xyz"[a] << " extent " << actual << " m (asked " << asked << " m: whole spacings that fit)";
     }
     st.notes.push_back(note.str());
 }

@@ -90,7 +90,8 @@ private:
         const PhysicsT& phys = phys_;
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
-            rates[i] = fluid_rates(phys, ParticleRef<Dim>{f.x[i], f.v[i], f.rho[i], f.p[i]}, nb);
+            const ParticleRef<Dim> p_i{f.x[i], f.v[i], f.rho[i], f.p[i], f.p[i] / (f.rho[i] * f.rho[i])};
+            rates[i] = fluid_rates(phys, p_i, nb);
         }
     }
 
@@ -114,6 +115,7 @@ private:
             sources_.rho[k] = f.rho[i];
             sources_.p[k] = f.p[i];
             sources_.m[k] = f.m[i];
+            sources_.p_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
             sources_.body[k] = ghost ? ghosts_.body[s - nf] : -1;
         }
     }
