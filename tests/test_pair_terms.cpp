@@ -6,6 +6,7 @@
 #include <random>
 
 #include "interactions/artificial_viscosity.hpp"
+#include "interactions/density_diffusion.hpp"
 #include "interactions/laminar_viscosity.hpp"
 #include "interactions/xsph.hpp"
 #include "kernels/cubic_spline.hpp"
@@ -108,13 +109,31 @@ TEST(PairTerms, ContinuityIsSymmetric) {
     }
 }
 
+TEST(PairTerms, DensityDiffusionConservesMassAndDiffuses) {
+    const CubicSpline<2> k(0.0065);
+    const DensityDiffusionMolteni2009 dd{0.1, 0.0065, 24.0, 0.01 * 0.0065 * 0.0065};
+    for (const TwoParticles& s : random_pairs(50)) {
+        FluidRates<2> on_i, on_j;
+        dd.pair(on_i, pair_of(s, k, false));
+        dd.pair(on_j, pair_of(s, k, true));
+        // Mass conservation of the diffusive flux: m_i/rho_i drho_i + m_j/rho_j drho_j = 0 (volumes V = m/rho).
+        const double Vi = s.m_i / s.rho_i, Vj = s.m_j / s.rho_j;
+        EXPECT_NEAR(Vi * on_i.drho_dt + Vj * on_j.drho_dt, 0.0, 1e-12 * (std::abs(Vi * on_i.drho_dt) + 1e-30));
+        // Diffusive: the denser particle loses density.
+        if (s.rho_j > s.rho_i) {
+            EXPECT_GE(on_i.drho_dt, 0.0);
+        }
+    }
+}
+
 TEST(PairTerms, PhysicsPairIsTheSumOfItsTerms) {
     const CubicSpline<2> k(0.0065);
     const LaminarViscosityLoShao2002 visc{1e-6, 0.01 * 0.0065 * 0.0065};
     const XsphMonaghan1989 xsph{0.5};
     const Tait eos(TaitParams{1000, 24, 7, 0.95, true});
-    using P = Physics<2, CubicSpline<2>, LaminarViscosityLoShao2002, Off, XsphMonaghan1989>;
-    const P phys{k, visc, Off{}, xsph, eos, LennardJonesWall{1, 1}, Vec<2>::Zero()};
+    const DensityDiffusionMolteni2009 dd{0.1, 0.0065, 24.0, 0.01 * 0.0065 * 0.0065};
+    using P = Physics<2, CubicSpline<2>, LaminarViscosityLoShao2002, Off, XsphMonaghan1989, DensityDiffusionMolteni2009>;
+    const P phys{k, visc, Off{}, xsph, dd, eos, LennardJonesWall{1, 1}, Vec<2>::Zero()};
     for (const TwoParticles& s : random_pairs(20)) {
         const Pair<2> q = pair_of(s, k, false);
         FluidRates<2> whole, parts;
@@ -123,6 +142,7 @@ TEST(PairTerms, PhysicsPairIsTheSumOfItsTerms) {
         SymmetricPressureGradient{}.pair(parts, q);
         visc.pair(parts, q);
         xsph.pair(parts, q);
+        dd.pair(parts, q);
         EXPECT_EQ(whole.dv_dt, parts.dv_dt);
         EXPECT_EQ(whole.drho_dt, parts.drho_dt);
         EXPECT_EQ(whole.xsph_dv, parts.xsph_dv);

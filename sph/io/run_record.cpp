@@ -37,6 +37,7 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& r) {
       << "  \"resolution_m\": " << r.resolution_m << ",\n"
       << "  \"resolution_label\": " << quoted("dx = " + dx.str()) << ",\n"
       << "  \"particles\": " << r.particles << ",\n"
+      << "  \"particles_lost\": " << r.particles_lost << ",\n"
       << "  \"steps\": " << r.steps << ",\n"
       << "  \"end_time_s\": " << r.end_time_s << ",\n"
       << "  \"wall_s\": " << r.wall_s << ",\n"

@@ -12,7 +12,8 @@ struct RunRecord {
     std::string scene;
     std::string engine_version;
     double resolution_m = 0;   // particle spacing [m]
-    long particles = 0;
+    long particles = 0;        // fluid particles at the start
+    long particles_lost = 0;   // splashes that left an open tank and were removed
     long steps = 0;
     double end_time_s = 0;
     double wall_s = 0;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Global diagnostics of the fluid: mass, energies, density error, speed, particles lost.
+// Global diagnostics of the fluid: mass, energies, density error, speed.
 // In 2D every extensive quantity is per metre of span.
 //
 //   mass = sum_i m_i,   E_kin = sum_i m_i |v_i|^2 / 2,   E_pot = sum_i m_i g z_i,
@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "boundaries/wall_geometry.hpp"
 #include "particles/fluid_particles.hpp"
 
 namespace surge {
@@ -18,26 +17,22 @@ struct Diagnostics {
     double mass = 0;               // [kg]
     double kinetic_energy = 0;     // [J]
     double potential_energy = 0;   // [J]
-    long particles_lost = 0;       // [-] outside the tank (an open top counts as unbounded)
     double max_density_error = 0;  // [-]
     double max_speed = 0;          // [m/s]
 };
 
 struct DiagnosticsParams {
-    double rho0;      // [kg/m^3]
-    double g;         // [m/s^2]
-    double tolerance; // [m] how far behind a wall counts as outside
-    bool open_top;
+    double rho0;  // [kg/m^3]
+    double g;     // [m/s^2]
 };
 
 template <int Dim>
-Diagnostics diagnostics(const FluidParticles<Dim>& f, const Box<Dim>& tank, const DiagnosticsParams& p) {
+Diagnostics diagnostics(const FluidParticles<Dim>& f, const DiagnosticsParams& p) {
     Diagnostics d;
-    const int up = Dim - 1;
+    constexpr int up = Dim - 1;
     double mass = 0, ke = 0, pe = 0, derr = 0, vmax = 0;
-    long lost = 0;
     const Index n = f.size();
-#pragma omp parallel for reduction(+ : mass, ke, pe, lost) reduction(max : derr, vmax)
+#pragma omp parallel for reduction(+ : mass, ke, pe) reduction(max : derr, vmax)
     for (Index i = 0; i < n; ++i) {
         const double v2 = f.v[i].squaredNorm();
         mass += f.m[i];
@@ -45,17 +40,10 @@ Diagnostics diagnostics(const FluidParticles<Dim>& f, const Box<Dim>& tank, cons
         pe += f.m[i] * p.g * f.x[i][up];
         derr = std::max(derr, std::abs(f.rho[i] / p.rho0 - 1.0));
         vmax = std::max(vmax, std::sqrt(v2));
-        bool outside = !std::isfinite(f.x[i].sum());
-        for (int a = 0; a < Dim; ++a) {
-            if (f.x[i][a] < tank.lo[a] - p.tolerance) outside = true;
-            if (f.x[i][a] > tank.hi[a] + p.tolerance && !(a == up && p.open_top)) outside = true;
-        }
-        lost += outside ? 1 : 0;
     }
     d.mass = mass;
     d.kinetic_energy = ke;
     d.potential_energy = pe;
-    d.particles_lost = lost;
     d.max_density_error = derr;
     d.max_speed = vmax;
     return d;

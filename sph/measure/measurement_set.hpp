@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The measurements a scene declares, sampled during the run at their own interval (not only at
-// output times) and written as measurements/<name>.csv.
+// output times) and written as measurements/<name>.csv (docs/results-layout.md).
 #pragma once
 
 #include <filesystem>
-#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "io/csv_series.hpp"
+#include "measure/body_force.hpp"
+#include "measure/pressure_sensor.hpp"
 #include "measure/surge_front.hpp"
+#include "measure/velocity_probe.hpp"
+#include "measure/water_gauge.hpp"
 #include "scene/scene.hpp"
 
 namespace surge {
@@ -17,23 +22,102 @@ namespace surge {
 template <class Sim>
 class MeasurementSet {
 public:
+    static constexpr int Dim = Sim::Dim;
+
     MeasurementSet(const Scene& scene, const Sim& sim, const std::filesystem::path& folder)
         : interval_(scene.measurements.sampling_interval) {
-        const auto& spec = scene.measurements;
+        const MeasurementSpec& spec = scene.measurements;
+        const double h = sim.physics().kernel.h;
         if (spec.surge_front) {
-            front_ = SurgeFrontParams{*spec.surge_front, 0.0, sim.physics().kernel.support_radius(),
-                                      scene.particle_spacing};
+            front_ = SurgeFrontParams{*spec.surge_front, 0.0, sim.physics().kernel.support_radius(), scene.particle_spacing};
             add(folder, "surge_front", {"x_front [m]"});
+        }
+        if (!spec.pressure.empty()) {
+            std::vector<std::string> cols;
+            for (const PressureSensorSpec& p : spec.pressure) {
+                pressure_.push_back(PressureSensor<Dim>::at(p, h, scene.density, scene.gravity));
+                cols.push_back(p.name + " [Pa]");
+            }
+            add(folder, "pressure", cols);
+        }
+        for (const std::string& name : spec.force_bodies) {
+            const auto& bodies = sim.bodies();
+            for (std::size_t k = 0; k < bodies.size(); ++k)
+                if (bodies[k].name == name && !bodies[k].fluid_inside) {
+                    Box<Dim> reach = bodies[k].box;
+                    reach.lo.array() -= sim.physics().kernel.support_radius();
+                    reach.hi.array() += sim.physics().kernel.support_radius();
+                    forces_.push_back(BodyForce<Dim>{static_cast<Index>(k), reach});
+                }
+        }
+        if (!forces_.empty()) {
+            // One body per file column set: Fx, Fy (, Fz); several bodies get their name as a prefix.
+            std::vector<std::string> cols;
+            const char* axis[] = {"Fx", "Fy", "Fz"};
+            for (const std::string& name : spec.force_bodies)
+                for (int a = 0; a < Dim; ++a)
+                    cols.push_back((spec.force_bodies.size() > 1 ? name + "_" : std::string()) + axis[a] + " [N]");
+            add(folder, "force", cols);
+        }
+        if (!spec.gauges.empty()) {
+            std::vector<std::string> cols;
+            for (const GaugeSpec& g : spec.gauges) {
+                WaterGauge<Dim> gauge;
+                for (int a = 0; a < Dim - 1; ++a) gauge.base[a] = g.position[a];
+                gauge.base[Dim - 1] = 0.0;
+                gauge.top = scene.tank_size[Dim - 1];
+                gauges_.push_back(gauge);
+                cols.push_back(g.name + " [m]");
+            }
+            add(folder, "gauges", cols);
+        }
+        if (!spec.velocity.empty()) {
+            std::vector<std::string> cols;
+            for (const VelocityProbeSpec& v : spec.velocity) {
+                VelocityProbe<Dim> probe;
+                for (int a = 0; a < Dim; ++a) probe.point[a] = v.point[a];
+                probe.component = v.component;
+                velocity_.push_back(probe);
+                cols.push_back(v.name + " [m/s]");
+            }
+            add(folder, "velocity", cols);
         }
     }
 
-    // Samples when due; call once per step with the state at the start of the step.
+    // Samples when due. The simulation must be refreshed: measurements read its current ghosts.
     void sample(const Sim& sim) {
         if (sim.time() + 1e-12 < next_) return;
         next_ += interval_;
         if (next_ <= sim.time()) next_ = sim.time() + interval_;
+        const auto& kernel = sim.physics().kernel;
+        const auto& f = sim.fluid();
+        const auto& cells = sim.fluid_cells();
         std::size_t k = 0;
-        if (front_) series_[k++].row(sim.time(), {surge_front(sim.fluid(), sim.fluid_cells(), *front_)});
+        const double t = sim.time();
+        if (front_) series_[k++].row(t, {surge_front(f, cells, *front_)});
+        if (!pressure_.empty()) {
+            row_.clear();
+            for (const auto& p : pressure_) row_.push_back(p.read(kernel, f, cells));
+            series_[k++].row(t, row_);
+        }
+        if (!forces_.empty()) {
+            row_.clear();
+            for (const auto& b : forces_) {
+                const Vec<Dim> F = b.read(sim);
+                for (int a = 0; a < Dim; ++a) row_.push_back(F[a]);
+            }
+            series_[k++].row(t, row_);
+        }
+        if (!gauges_.empty()) {
+            row_.clear();
+            for (const auto& g : gauges_) row_.push_back(g.read(kernel, f, cells));
+            series_[k++].row(t, row_);
+        }
+        if (!velocity_.empty()) {
+            row_.clear();
+            for (const auto& v : velocity_) row_.push_back(v.read(kernel, f, cells));
+            series_[k++].row(t, row_);
+        }
     }
 
     void flush() {
@@ -51,8 +135,13 @@ private:
     double interval_;
     double next_ = 0;
     std::optional<SurgeFrontParams> front_;
+    std::vector<PressureSensor<Dim>> pressure_;
+    std::vector<BodyForce<Dim>> forces_;
+    std::vector<WaterGauge<Dim>> gauges_;
+    std::vector<VelocityProbe<Dim>> velocity_;
     std::vector<CsvSeries> series_;
     std::vector<std::string> files_;
+    std::vector<double> row_;
 };
 
 }  // namespace surge

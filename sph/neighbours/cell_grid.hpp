@@ -50,8 +50,8 @@ struct CellGrid {
         std::array<Index, Dim> c;
         for (int a = 0; a < Dim; ++a) {
             const Real s = std::floor((x[a] - origin[a]) * inv_cell_size);
-            const Real clamped = std::min<Real>(std::max<Real>(s, 0.0), Real(dims[a] - 1));
-            c[a] = static_cast<Index>(clamped);
+            // !(s > 0) also catches NaN, whose cast to an integer would index outside the grid.
+            c[a] = !(s > 0) ? 0 : (s >= Real(dims[a] - 1) ? dims[a] - 1 : static_cast<Index>(s));
         }
         return c;
     }

@@ -30,6 +30,27 @@ struct FluidParticles {
         id.push_back(static_cast<std::int64_t>(id.size()));
     }
 
+    // Keeps the particles with keep[i] true, in order.
+    void keep_only(const std::vector<char>& keep) {
+        Index n = 0;
+        for (Index i = 0; i < size(); ++i) {
+            if (!keep[i]) continue;
+            x[n] = x[i];
+            v[n] = v[i];
+            rho[n] = rho[i];
+            p[n] = p[i];
+            m[n] = m[i];
+            id[n] = id[i];
+            ++n;
+        }
+        x.resize(n);
+        v.resize(n);
+        rho.resize(n);
+        p.resize(n);
+        m.resize(n);
+        id.resize(n);
+    }
+
     // Reorders every array so that particle k becomes order[k].
     void permute(const std::vector<Index>& order) {
         apply(x, order);

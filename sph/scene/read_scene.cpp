@@ -95,6 +95,12 @@ void read_physics(TableReader& top, Scene& s) {
         require(*ph.xsph_epsilon > 0 && *ph.xsph_epsilon <= 1, *x, "epsilon", "expected 0 < epsilon <= 1");
         x->finish();
     }
+    if (auto dd = top.table("density_diffusion")) {
+        dd->word_or("model", {"molteni_colagrossi_2009"}, "molteni_colagrossi_2009");
+        ph.density_diffusion_delta = dd->number_or("delta", "-", 0.1);
+        require(*ph.density_diffusion_delta > 0 && *ph.density_diffusion_delta <= 1, *dd, "delta", "expected 0 < delta <= 1");
+        dd->finish();
+    }
     if (auto w = top.table("walls")) {
         if (auto lj = w->table("lennard_jones")) {
             ph.repulsive_wall = true;

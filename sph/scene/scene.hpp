@@ -42,6 +42,7 @@ struct PhysicsChoice {
     ViscosityKind viscosity = ViscosityKind::none;
     std::optional<ArtificialViscosityParams> artificial_viscosity;
     std::optional<double> xsph_epsilon;             // [-]
+    std::optional<double> density_diffusion_delta;  // [-] Molteni & Colagrossi 2009
     bool repulsive_wall = false;                    // Type I particles
     std::optional<double> wall_r0;                  // [m]; default dx
     std::optional<double> wall_strength;            // D [m^2/s^2]; default 5 g H

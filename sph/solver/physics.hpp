@@ -13,7 +13,7 @@
 
 namespace surge {
 
-template <int Dim, class KernelT, class ViscosityT, class ArtificialViscosityT, class XsphT>
+template <int Dim, class KernelT, class ViscosityT, class ArtificialViscosityT, class XsphT, class DensityDiffusionT>
 struct Physics {
     static constexpr int dim = Dim;
     static constexpr bool needs_W = !std::is_same_v<XsphT, Off>;
@@ -23,6 +23,7 @@ struct Physics {
     ViscosityT viscosity;
     ArtificialViscosityT artificial_viscosity;
     XsphT xsph;
+    DensityDiffusionT density_diffusion;
     Tait eos;
     LennardJonesWall wall_force;
     Vec<Dim> gravity;  // [m/s^2]
@@ -34,6 +35,7 @@ struct Physics {
         viscosity.pair(acc, q);
         artificial_viscosity.pair(acc, q);
         xsph.pair(acc, q);
+        density_diffusion.pair(acc, q);
     }
 };
 

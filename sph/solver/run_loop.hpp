@@ -18,6 +18,7 @@
 #include "io/vtk_series.hpp"
 #include "measure/diagnostics.hpp"
 #include "measure/measurement_set.hpp"
+#include "solver/escape_check.hpp"
 #include "solver/run_options.hpp"
 #include "solver/snapshot_of.hpp"
 
@@ -27,6 +28,7 @@ template <int Dim>
 struct RunContext {
     Box<Dim> tank;
     DiagnosticsParams diagnostics;
+    EscapeParams escape;
     double min_dt;              // [s] a step below this means the run has collapsed
     std::string engine_version;
 };
@@ -64,6 +66,7 @@ public:
         const double end = scene_.end_time;
         try {
             for (;;) {
+                sim_.refresh();
                 measurements_.sample(sim_);
                 const bool done = sim_.time() >= end - 1e-12;
                 if (done || sim_.time() >= next_output - 1e-12) {
@@ -73,6 +76,7 @@ public:
                 if (done) break;
                 const double dt = sim_.step();
                 guard_step(dt);
+                check_whereabouts();
             }
         } catch (const InstabilityError&) {
             finish(seconds_since(start), "stopped: unstable");
@@ -87,14 +91,13 @@ private:
     }
 
     void output(double wall) {
-        const Diagnostics d = diagnostics(sim_.fluid(), ctx_.tank, ctx_.diagnostics);
-        diagnostics_csv_.row(sim_.time(), {d.mass, d.kinetic_energy, d.potential_energy,
-                                           static_cast<double>(d.particles_lost), d.max_density_error, d.max_speed});
+        const Diagnostics d = diagnostics(sim_.fluid(), ctx_.diagnostics);
+        diagnostics_csv_.row(sim_.time(), {d.mass, d.kinetic_energy, d.potential_energy, static_cast<double>(lost_),
+                                           d.max_density_error, d.max_speed});
         diagnostics_csv_.flush();
         measurements_.flush();
         if (opts_.write_particles) particles_.write(snapshot_of(sim_));
         log_line(d, wall);
-        if (d.particles_lost > 0) stop("particles left the tank", "wall penetration: the time step or the wall force is too weak for the impact");
     }
 
     void log_line(const Diagnostics& d, double wall) {
@@ -129,9 +132,41 @@ private:
         throw InstabilityError(s.str());
     }
 
+    // Stops on a particle through a wall; removes splashes that left an open tank, and says so.
+    void check_whereabouts() {
+        const auto& f = sim_.fluid();
+        std::vector<char> keep(f.size(), 1);
+        long escaped = 0, crossed = 0;
+        std::ostringstream where;
+        where.precision(4);
+        for (Index i = 0; i < f.size(); ++i) {
+            const Whereabouts w = whereabouts(f.x[i], ctx_.tank, ctx_.escape);
+            if (w == Whereabouts::inside) continue;
+            if (w == Whereabouts::escaped) {
+                keep[i] = 0;
+                ++escaped;
+                continue;
+            }
+            if (crossed++ < 5)
+                where << "\n    particle id " << f.id[i] << " at (" << f.x[i].transpose() << ") m, v = ("
+                      << f.v[i].transpose() << ") m/s";
+        }
+        if (crossed > 0)
+            stop(std::to_string(crossed) + " particles went through a wall:" + where.str(),
+                 "wall penetration: the time step is too large or the wall force too weak for the impact");
+        if (escaped > 0) {
+            sim_.remove_particles(keep);
+            lost_ += escaped;
+            if (opts_.log)
+                *opts_.log << "  t = " << sim_.time() << " s: " << escaped
+                           << " particles left over the tank walls and were removed (" << lost_ << " so far)\n";
+        }
+    }
+
     // The particles with the largest accelerations, where they are and how fast they go.
-    std::string worst_particles() const {
-        const auto& r = sim_.last_rates();
+    std::string worst_particles() {
+        sim_.refresh();
+        const auto& r = sim_.rates();
         const auto& f = sim_.fluid();
         if (r.size() != static_cast<std::size_t>(f.size())) return "";
         std::vector<Index> idx(f.size());
@@ -166,7 +201,8 @@ private:
         rec.scene = scene_.name;
         rec.engine_version = ctx_.engine_version;
         rec.resolution_m = scene_.particle_spacing;
-        rec.particles = r.particles;
+        rec.particles = initial_particles_;
+        rec.particles_lost = lost_;
         rec.steps = r.steps;
         rec.end_time_s = sim_.time();
         rec.wall_s = wall;
@@ -196,6 +232,8 @@ private:
     VtkSeries particles_;
     MeasurementSet<Sim> measurements_;
     CsvSeries diagnostics_csv_;
+    long lost_ = 0;
+    long initial_particles_ = sim_.fluid().size();
 };
 
 }  // namespace surge

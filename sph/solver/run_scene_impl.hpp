@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "interactions/artificial_viscosity.hpp"
+#include "interactions/density_diffusion.hpp"
 #include "interactions/laminar_viscosity.hpp"
 #include "interactions/xsph.hpp"
 #include "kernels/cubic_spline.hpp"
@@ -24,6 +25,7 @@ using KernelChoice = std::variant<CubicSpline<Dim>, WendlandC2<Dim>>;
 using ViscosityChoice = std::variant<Off, LaminarViscosityLoShao2002>;
 using ArtificialViscosityChoice = std::variant<Off, ArtificialViscosityMonaghan1992>;
 using XsphChoice = std::variant<Off, XsphMonaghan1989>;
+using DensityDiffusionChoice = std::variant<Off, DensityDiffusionMolteni2009>;
 
 template <int Dim>
 RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
@@ -49,7 +51,8 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
                                 ph.viscosity == ViscosityKind::none ? 0.0 : scene.kinematic_viscosity};
     RunContext<Dim> ctx;
     ctx.tank = init.bodies.front().box;
-    ctx.diagnostics = DiagnosticsParams{scene.density, g, dx, scene.open_top};
+    ctx.diagnostics = DiagnosticsParams{scene.density, g};
+    ctx.escape = EscapeParams{0.5 * dx, scene.open_top, init.domain.hi[Dim - 1]};
     ctx.min_dt = 1e-3 * limits.courant * h / c0;
     ctx.engine_version = SURGE_VERSION;
 
@@ -66,6 +69,8 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
         av = ArtificialViscosityMonaghan1992{ph.artificial_viscosity->alpha, ph.artificial_viscosity->beta, c0, h, eta2};
     XsphChoice xsph = Off{};
     if (ph.xsph_epsilon) xsph = XsphMonaghan1989{*ph.xsph_epsilon};
+    DensityDiffusionChoice dd = Off{};
+    if (ph.density_diffusion_delta) dd = DensityDiffusionMolteni2009{*ph.density_diffusion_delta, h, c0, eta2};
 
     if (opts.log) {
         auto& log = *opts.log;
@@ -77,14 +82,14 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
     }
 
     return std::visit(
-        [&](const auto& k, const auto& v, const auto& a, const auto& x) {
-            using P = Physics<Dim, std::decay_t<decltype(k)>, std::decay_t<decltype(v)>,
-                              std::decay_t<decltype(a)>, std::decay_t<decltype(x)>>;
-            P phys{k, v, a, x, eos, lj, gravity};
+        [&](const auto& k, const auto& v, const auto& a, const auto& x, const auto& d) {
+            using P = Physics<Dim, std::decay_t<decltype(k)>, std::decay_t<decltype(v)>, std::decay_t<decltype(a)>,
+                              std::decay_t<decltype(x)>, std::decay_t<decltype(d)>>;
+            P phys{k, v, a, x, d, eos, lj, gravity};
             Simulation<P> sim(phys, std::move(init), ghosts, limits);
             return RunLoop<Simulation<P>>(sim, scene, opts, ctx).run();
         },
-        kernel, viscosity, av, xsph);
+        kernel, viscosity, av, xsph, dd);
 }
 
 }  // namespace surge

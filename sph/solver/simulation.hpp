@@ -26,7 +26,7 @@ public:
     static constexpr int Dim = PhysicsT::dim;
 
     Simulation(const PhysicsT& phys, InitialState<Dim> init, GhostMaker<Dim> ghosts, TimeStepLimits limits)
-        : phys_(phys), fluid_(std::move(init.fluid)), walls_(std::move(init.walls)),
+        : phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           ghost_maker_(std::move(ghosts)), limits_(limits) {
         grid_ = CellGrid<Dim>::covering(init.domain.lo, init.domain.hi, phys_.kernel.support_radius());
         // Wall particles never move: sort them into cell order once.
@@ -42,9 +42,17 @@ public:
         sort_fluid();
     }
 
+    // Rates at the current state. Also builds this state's ghosts and source block, which measurements
+    // read, so the run loop calls it before sampling; step() then reuses it.
+    void refresh() {
+        if (fresh_) return;
+        evaluate(fluid_, rates_n_);
+        fresh_ = true;
+    }
+
     // Advances one step; returns the dt taken.
     Real step() {
-        evaluate(fluid_, rates_n_);
+        refresh();
         bounds_ = time_step_bounds(limits_, max_speed(fluid_), max_accel(rates_n_));
         const Real dt = bounds_.dt();
         half_ = fluid_;
@@ -54,7 +62,7 @@ public:
         time_ += dt;
         ++steps_;
         sort_fluid();
-        permute_rates(rates_n_);
+        fresh_ = false;
         return dt;
     }
 
@@ -62,9 +70,15 @@ public:
     // fluid_cells() then indexes the fluid arrays directly.
     void sort_fluid() {
         fluid_cells_.build(grid_, fluid_.x);
-        fluid_cells_order_ = fluid_cells_.order();
-        fluid_.permute(fluid_cells_order_);
+        fluid_.permute(fluid_cells_.order());
         fluid_cells_.build(grid_, fluid_.x);
+    }
+
+    // Drops the particles with keep[i] false (splashes that left an open tank).
+    void remove_particles(const std::vector<char>& keep) {
+        fluid_.keep_only(keep);
+        sort_fluid();
+        fresh_ = false;
     }
 
     const PhysicsT& physics() const { return phys_; }
@@ -76,8 +90,12 @@ public:
     Real time() const { return time_; }
     long steps() const { return steps_; }
     Index ghost_count() const { return ghosts_.size(); }
-    // Rates at the start of the last step, in the fluid's current order.
-    const std::vector<FluidRates<Dim>>& last_rates() const { return rates_n_; }
+    // Rates, ghosts and sources of the current state (valid after refresh()).
+    const std::vector<FluidRates<Dim>>& rates() const { return rates_n_; }
+    const SourceBlock<Dim>& sources() const { return sources_; }
+    const CellList<Dim>& source_cells() const { return source_cells_; }
+    const CellList<Dim>& wall_cells() const { return wall_cells_; }
+    const std::vector<SolidBody<Dim>>& bodies() const { return bodies_; }
 
 private:
     // Rates of every fluid particle of state f.
@@ -134,13 +152,6 @@ private:
         }
     }
 
-    void permute_rates(std::vector<FluidRates<Dim>>& r) const {
-        std::vector<FluidRates<Dim>> sorted(r.size());
-        const auto& order = fluid_cells_order_;
-        for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = r[order[k]];
-        r.swap(sorted);
-    }
-
     void update_pressure(FluidParticles<Dim>& f) const {
         for (Index i = 0; i < f.size(); ++i) f.p[i] = phys_.eos.pressure(f.rho[i]);
     }
@@ -163,13 +174,13 @@ private:
     PhysicsT phys_;
     FluidParticles<Dim> fluid_;
     FluidParticles<Dim> half_;
+    std::vector<SolidBody<Dim>> bodies_;
     WallParticles<Dim> walls_;
     GhostMaker<Dim> ghost_maker_;
     TimeStepLimits limits_;
     TimeStepBounds bounds_{};
     CellGrid<Dim> grid_{};
     CellList<Dim> fluid_cells_;
-    std::vector<Index> fluid_cells_order_;  // the permutation of the last sort
     CellList<Dim> source_cells_;
     CellList<Dim> wall_cells_;
     Ghosts<Dim> ghosts_;
@@ -179,6 +190,7 @@ private:
     std::vector<FluidRates<Dim>> rates_half_;
     Real time_ = 0;
     long steps_ = 0;
+    bool fresh_ = false;
 };
 
 }  // namespace surge

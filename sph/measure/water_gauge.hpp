@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Water-height gauge: the kernel-smoothed thickness of water on the vertical line through the gauge,
+// the SPH analogue of VOF's integral of alpha along the line:
+//
+//   H(x_g) = integral over z of S(x_g, z) dz,   S = sum_j V_j W(x - x_j)
+//
+// Integrated from 2h below the floor, so particles next to the floor count their whole kernel, to the
+// tank top, with the midpoint rule at dz = h/4 (the cubic spline is resolved to well under 1%).
+#pragma once
+
+#include "measure/point_interpolation.hpp"
+
+namespace surge {
+
+template <int Dim>
+struct WaterGauge {
+    Vec<Dim> base;   // the gauge's horizontal position, vertical coordinate = floor [m]
+    double top;      // [m] upper end of the integration
+
+    template <class Kernel>
+    double read(const Kernel& kernel, const FluidParticles<Dim>& f, const CellList<Dim>& cells) const {
+        const double dz = 0.25 * kernel.h;
+        const double start = base[Dim - 1] - kernel.support_radius();
+        double H = 0;
+        Vec<Dim> x = base;
+        for (double z = start + 0.5 * dz; z < top; z += dz) {
+            x[Dim - 1] = z;
+            H += sample_point(kernel, f, cells, x).kernel_sum * dz;
+        }
+        return H;
+    }
+};
+
+}  // namespace surge
