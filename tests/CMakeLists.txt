@@ -11,6 +11,7 @@ add_executable(surge_tests
   test_vtk_output.cpp
   test_runs.cpp
   test_dam_break_front.cpp
+  test_measurements.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_include_directories(surge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,8 +16,10 @@
 // subset of those planes (reflection across the subset), which fills the corner region of a tank
 // (concave) exactly and the foot of an obstacle standing on the floor. On one axis only the nearest
 // plane counts. An obstacle face mirrors only particles whose projection falls on the face, so a convex
-// obstacle corner gets no ghosts from particles diagonally off it (a documented deficit: the kernel sum
-// there misses the corner's wedge).
+// obstacle corner gets no ghosts from particles diagonally off it (a deficit: the kernel sum there
+// misses the corner's wedge). Inside an obstacle a ghost is kept only where its own face is the nearest
+// face of the body: otherwise the images of the two faces of a convex corner overlap and the corner
+// holds twice its ghosts, which set still water over a box moving at 0.15 m/s within a second.
 #pragma once
 
 #include <vector>
@@ -58,6 +60,14 @@ struct GhostMaker {
     }
 
 private:
+    // True when no other face of the plane's body is closer to xg, measured inside the body.
+    bool nearest_face(const MirrorPlane<Dim>& pl, const Vec<Dim>& xg) const {
+        const Real depth = -pl.distance(xg);
+        for (const MirrorPlane<Dim>& q : planes)
+            if (&q != &pl && q.body == pl.body && -q.distance(xg) < depth) return false;
+        return true;
+    }
+
     void mirror_one(const Vec<Dim>& x, const Vec<Dim>& v, Index i, Ghosts<Dim>& out) const {
         // Nearest plane in reach on each axis.
         std::array<const MirrorPlane<Dim>*, Dim> near{};
@@ -78,6 +88,7 @@ private:
             if (near[a]) used[n_used++] = near[a];
         for (int subset = 1; subset < (1 << n_used); ++subset) {
             Vec<Dim> xg = x;
+            bool kept = true;
             Vec<Dim> vg = (velocity == GhostVelocity::opposite) ? Vec<Dim>(-v) : v;
             Index body = -1;
             for (int s = 0; s < n_used; ++s) {
@@ -87,6 +98,9 @@ private:
                 if (velocity == GhostVelocity::mirrored) vg[pl.axis] = -vg[pl.axis];
                 if (body < 0) body = pl.body;
             }
+            for (int s = 0; s < n_used; ++s)
+                if ((subset & (1 << s)) && used[s]->bounded && !nearest_face(*used[s], xg)) kept = false;
+            if (!kept) continue;
             out.x.push_back(xg);
             out.v.push_back(vg);
             out.source.push_back(i);
