@@ -21,3 +21,11 @@ target_compile_definitions(surge_tests PRIVATE
 vtk_module_autoinit(TARGETS surge_tests MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 # One CTest entry per test, so `ctest -j` spreads them over the cores.
 gtest_discover_tests(surge_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+
+# The interFoam reference cases (validation/openfoam_cases/tests): checkMesh on every case, the
+# converter on stored function-object output, the x1 2D case end to end. Debian's python3 carries
+# numpy and pytest (scripts/install-deps).
+add_test(NAME openfoam_cases
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider validation/openfoam_cases/tests
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(openfoam_cases PROPERTIES TIMEOUT 900)

@@ -28,62 +28,55 @@ double mean_after(const test::Table& t, const std::string& column, double t0) {
     return n ? sum / n : NAN;
 }
 
-class StillWaterBox : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() {
-        const Scene s = read_scene(test::source("tests/scenes/still_water_box_2d.toml"));
-        RunOptions opts;
-        opts.output = test::fresh_output("measurements_still_water_box");
-        opts.write_particles = false;
-        run_scene(s, opts);
-        folder_ = new std::filesystem::path(opts.output);
+// One run, every check: CTest runs each test in its own process, so a shared fixture would run the
+// scene once per test, all writing the same folder.
+TEST(Measurements, StillWaterOverABox) {
+    const Scene s = read_scene(test::source("tests/scenes/still_water_box_2d.toml"));
+    RunOptions opts;
+    opts.output = test::fresh_output("measurements_still_water_box");
+    opts.write_particles = false;
+    run_scene(s, opts);
+    auto table = [&](const std::string& name) { return test::read_csv(opts.output / "measurements" / (name + ".csv")); };
+    constexpr double rho0 = 1000, g = 9.81, H = 0.2;
+
+    {
+        SCOPED_TRACE("pressure sensors read hydrostatic pressure");
+        const auto p = table("pressure");
+        EXPECT_EQ(p.header, (std::vector<std::string>{"time [s]", "wall [Pa]", "floor [Pa]", "dry [Pa]"}));
+        const double wall = mean_after(p, "wall [Pa]", 0.2), floor = mean_after(p, "floor [Pa]", 0.2);
+        EXPECT_NEAR(wall, rho0 * g * (H - 0.05), 0.03 * rho0 * g * (H - 0.05));
+        EXPECT_NEAR(floor, rho0 * g * H, 0.03 * rho0 * g * H);
+        for (double v : p.column("dry [Pa]")) EXPECT_EQ(v, 0.0);
     }
-    static void TearDownTestSuite() { delete folder_; }
-    static test::Table table(const std::string& name) { return test::read_csv(*folder_ / "measurements" / (name + ".csv")); }
-    static std::filesystem::path* folder_;
-    static constexpr double rho0 = 1000, g = 9.81, H = 0.2;
-};
-std::filesystem::path* StillWaterBox::folder_ = nullptr;
-
-TEST_F(StillWaterBox, PressureSensorsReadHydrostaticPressure) {
-    const auto p = table("pressure");
-    EXPECT_EQ(p.header, (std::vector<std::string>{"time [s]", "wall [Pa]", "floor [Pa]", "dry [Pa]"}));
-    const double wall = mean_after(p, "wall [Pa]", 0.2), floor = mean_after(p, "floor [Pa]", 0.2);
-    EXPECT_NEAR(wall, rho0 * g * (H - 0.05), 0.03 * rho0 * g * (H - 0.05));
-    EXPECT_NEAR(floor, rho0 * g * H, 0.03 * rho0 * g * H);
-    for (double v : p.column("dry [Pa]")) EXPECT_EQ(v, 0.0);
-}
-
-TEST_F(StillWaterBox, ForceOnTheSubmergedBoxIsTheWeightOfWaterAboveIt) {
-    const auto f = table("force");
-    EXPECT_EQ(f.header, (std::vector<std::string>{"time [s]", "Fx [N]", "Fy [N]"}));
-    // The box stands on the floor: no water under it, so the load is the water column on its top,
-    // downwards, per metre of span; the side loads cancel.
-    // Measured: +3.3% at 20 spacings across the box (+6.5% at 10): the ghosts of the two convex top
-    // corners spread the top face's load over about half a smoothing length beyond each edge.
-    const double expected = -rho0 * g * (H - 0.05) * 0.2;
-    const double Fy = mean_after(f, "Fy [N]", 0.2), Fx = mean_after(f, "Fx [N]", 0.2);
-    EXPECT_NEAR(Fy, expected, 0.05 * std::abs(expected));
-    EXPECT_LT(std::abs(Fx), 0.05 * std::abs(expected));
-}
-
-TEST_F(StillWaterBox, GaugeReadsTheDepthAndProbesTheStillVelocity) {
-    const auto h = table("gauges");
-    EXPECT_NEAR(mean_after(h, "H1 [m]", 0.2), H, 0.03 * H);
-    const auto v = table("velocity");
-    EXPECT_EQ(v.header, (std::vector<std::string>{"time [s]", "u_still [m/s]", "u_dry [m/s]"}));
-    EXPECT_LT(std::abs(mean_after(v, "u_still [m/s]", 0.2)), 0.01 * std::sqrt(g * H));
-    for (double u : v.column("u_dry [m/s]")) EXPECT_TRUE(std::isnan(u));
-}
-
-TEST_F(StillWaterBox, SamplesAtTheSamplingInterval) {
-    // One sample per interval, at the first step on or after each multiple of it.
-    const test::Table p = table("pressure");
-    const auto& t = p.columns[0];
-    ASSERT_EQ(t.size(), 161u);  // 0, 0.005, ..., 0.8
-    for (std::size_t k = 0; k < t.size(); ++k) {
-        EXPECT_GE(t[k], k * 0.005 - 1e-9);
-        EXPECT_LT(t[k], k * 0.005 + 2e-4);  // a time step is ~1.3e-4 s
+    {
+        SCOPED_TRACE("the force on the submerged box is the weight of the water above it");
+        const auto f = table("force");
+        EXPECT_EQ(f.header, (std::vector<std::string>{"time [s]", "Fx [N]", "Fy [N]"}));
+        // The box stands on the floor: no water under it, so the load is the water column on its top,
+        // downwards, per metre of span; the side loads cancel. Measured: +3.0% at 20 spacings across
+        // the box (+6.5% at 10): the ghosts of the two convex top corners spread the top face's load
+        // over about half a smoothing length beyond each edge.
+        const double expected = -rho0 * g * (H - 0.05) * 0.2;
+        EXPECT_NEAR(mean_after(f, "Fy [N]", 0.2), expected, 0.05 * std::abs(expected));
+        EXPECT_LT(std::abs(mean_after(f, "Fx [N]", 0.2)), 0.05 * std::abs(expected));
+    }
+    {
+        SCOPED_TRACE("the gauge reads the depth, the probes the still velocity");
+        EXPECT_NEAR(mean_after(table("gauges"), "H1 [m]", 0.2), H, 0.03 * H);
+        const auto v = table("velocity");
+        EXPECT_EQ(v.header, (std::vector<std::string>{"time [s]", "u_still [m/s]", "u_dry [m/s]"}));
+        EXPECT_LT(std::abs(mean_after(v, "u_still [m/s]", 0.2)), 0.01 * std::sqrt(g * H));
+        for (double u : v.column("u_dry [m/s]")) EXPECT_TRUE(std::isnan(u));
+    }
+    {
+        SCOPED_TRACE("one sample per interval, at the first step on or after each multiple of it");
+        const test::Table p = table("pressure");
+        const auto& t = p.columns[0];
+        ASSERT_EQ(t.size(), 161u);  // 0, 0.005, ..., 0.8
+        for (std::size_t k = 0; k < t.size(); ++k) {
+            EXPECT_GE(t[k], k * 0.005 - 1e-9);
+            EXPECT_LT(t[k], k * 0.005 + 2e-4);  // a time step is ~1.3e-4 s
+        }
     }
 }
 

@@ -21,15 +21,16 @@ TEST(Tait, HydrostaticDensityGivesRhoGDepth) {
     for (double depth : {0.01, 0.1, 0.3}) EXPECT_NEAR(eos.pressure(eos.hydrostatic_density(depth, 9.81)), 1000.0 * 9.81 * depth, 1e-6);
 }
 
-TEST(Tait, FreeSurfaceParticlesHaveZeroPressureAndAFloorDensity) {
+TEST(Tait, FreeSurfaceParticlesHaveZeroPressureAndTheDensityOfZeroPressure) {
     const Tait eos = water(0.95);
     EXPECT_TRUE(eos.is_free_surface(940.0));
     EXPECT_FALSE(eos.is_free_surface(960.0));
     EXPECT_EQ(eos.pressure(940.0), 0.0);
     EXPECT_LT(eos.pressure(960.0), 0.0);  // the paper's Tait tension between beta rho0 and rho0
-    EXPECT_EQ(eos.bounded_density(100.0), 950.0);
-    EXPECT_TRUE(eos.is_free_surface(eos.bounded_density(100.0)));
-    EXPECT_EQ(eos.bounded_density(1010.0), 1010.0);
+    EXPECT_EQ(eos.free_surface_density(100.0), 1000.0);
+    EXPECT_EQ(eos.tait_pressure(eos.free_surface_density(100.0)), 0.0);
+    EXPECT_EQ(eos.free_surface_density(960.0), 960.0);
+    EXPECT_EQ(eos.free_surface_density(1010.0), 1010.0);
 }
 
 TEST(Tait, ClippedTensionIsZeroBelowRho0) {

@@ -7,13 +7,15 @@
 // Free-surface flag (Liu, Chang & An 2009 after Koshizuka et al.): a particle with rho < beta rho0
 // (beta = 0.95) is a free-surface particle and its pressure is set to zero.
 //
-// A flagged particle's density is held at beta rho0 (bounded_density). Once p = 0 nothing resists the
-// continuity equation's expansion of a free jet, and unbounded it ran to rho < 0 in the default dam
-// break at t = 0.18 s (the jet up the obstacle), where 1/rho terms then blew the run up.
+// A flagged particle's density is reset to rho0 (free_surface_density), the density at which the Tait
+// law itself gives the p = 0 the flag imposes, so flag and equation of state agree, as in MPS, where the
+// flag's p = 0 goes with a density recomputed from the particle positions. Measured alternatives in the
+// default dam break: left alone, the continuity density of the jet up the obstacle ran to rho < 0 at
+// t = 0.18 s and 1/rho terms blew the run up; held at beta rho0, flagged particles needed 5% compression
+// before any pressure resisted, bounced off walls on the Lennard-Jones force alone, and the flow turned
+// to spray after the first wall impact.
 //
-// negative_pressure = false clips the tension the Tait law gives for beta rho0 < rho < rho0 to zero
-// (a scene choice): with the tension kept, that band pulls particles together and the default dam break
-// gained 17% of its total energy by t = 1 s; clipped, the energy stayed within 2%.
+// negative_pressure = false clips the tension the Tait law gives for rho < rho0 to zero (a scene choice).
 #pragma once
 
 #include <cmath>
@@ -40,10 +42,7 @@ struct Tait {
 
     SURGE_HD bool is_free_surface(Real rho) const { return rho <= params.free_surface_ratio * params.reference_density; }
 
-    SURGE_HD Real bounded_density(Real rho) const {
-        const Real floor = params.free_surface_ratio * params.reference_density;
-        return rho < floor ? floor : rho;
-    }
+    SURGE_HD Real free_surface_density(Real rho) const { return is_free_surface(rho) ? params.reference_density : rho; }
 
     // Pressure as the Tait law gives it, without the free-surface rule.
     SURGE_HD Real tait_pressure(Real rho) const {

@@ -18,6 +18,7 @@ struct FluidParticles {
     std::vector<Real> p;       // pressure [Pa]
     std::vector<Real> m;       // mass [kg]
     std::vector<std::int64_t> id;
+    std::vector<std::uint8_t> free_surface;  // flagged at the last density update
 
     Index size() const { return static_cast<Index>(x.size()); }
 
@@ -28,6 +29,7 @@ struct FluidParticles {
         p.push_back(0.0);
         m.push_back(mi);
         id.push_back(static_cast<std::int64_t>(id.size()));
+        free_surface.push_back(0);
     }
 
     // Keeps the particles with keep[i] true, in order.
@@ -41,6 +43,7 @@ struct FluidParticles {
             p[n] = p[i];
             m[n] = m[i];
             id[n] = id[i];
+            free_surface[n] = free_surface[i];
             ++n;
         }
         x.resize(n);
@@ -49,6 +52,7 @@ struct FluidParticles {
         p.resize(n);
         m.resize(n);
         id.resize(n);
+        free_surface.resize(n);
     }
 
     // Reorders every array so that particle k becomes order[k].
@@ -59,6 +63,7 @@ struct FluidParticles {
         apply(p, order);
         apply(m, order);
         apply(id, order);
+        apply(free_surface, order);
     }
 
 private:

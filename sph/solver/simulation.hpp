@@ -147,7 +147,9 @@ private:
         for (Index i = 0; i < n; ++i) {
             out.x[i] = base.x[i] + dt * (at.v[i] + rates[i].xsph_dv);
             out.v[i] = base.v[i] + dt * rates[i].dv_dt;
-            out.rho[i] = phys_.eos.bounded_density(base.rho[i] + dt * rates[i].drho_dt);
+            const Real rho = base.rho[i] + dt * rates[i].drho_dt;
+            out.free_surface[i] = phys_.eos.is_free_surface(rho);
+            out.rho[i] = phys_.eos.free_surface_density(rho);
             out.p[i] = phys_.eos.pressure(out.rho[i]);
         }
     }

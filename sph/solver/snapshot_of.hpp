@@ -27,8 +27,7 @@ Snapshot snapshot_of(const Sim& sim) {
         s.velocity.push_back(pad(f.v[i]));
         s.density.push_back(f.rho[i]);
         s.pressure.push_back(f.p[i]);
-        s.kind.push_back(static_cast<std::int32_t>(eos.is_free_surface(f.rho[i]) ? ParticleKind::free_surface
-                                                                                  : ParticleKind::fluid));
+        s.kind.push_back(static_cast<std::int32_t>(f.free_surface[i] ? ParticleKind::free_surface : ParticleKind::fluid));
         s.id.push_back(f.id[i]);
     }
     const std::int64_t first_wall_id = static_cast<std::int64_t>(f.x.size());
