@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Size and cost figures of a finished case, read from its logs and mesh (for run.json)."""
+import re
+from pathlib import Path
+
+import numpy as np
+
+
+def cells_from_checkmesh(case_dir):
+    text = (Path(case_dir) / "log.checkMesh").read_text()
+    m = re.search(r"^\s*cells:\s+(\d+)", text, re.M)
+    if not m:
+        raise ValueError("no `cells:` line in %s/log.checkMesh" % case_dir)
+    return int(m.group(1))
+
+
+def steps_from_log(case_dir):
+    """Time steps taken: the `Time = ` lines interFoam prints once per step."""
+    text = (Path(case_dir) / "log.interFoam").read_text()
+    return len(re.findall(r"^Time = ", text, re.M))
+
+
+def engine_version(case_dir):
+    text = (Path(case_dir) / "log.interFoam").read_text()
+    # v1912 log header: "Build  : OPENFOAM=1912 patch=200626"
+    m = re.search(r"OPENFOAM=(\d+)", text) or re.search(r"Version:\s*v?(\d{4})", text)
+    return "OpenFOAM v%s" % (m.group(1) if m else "1912")
+
+
+def min_cell_edge(case_dir, dimensions):
+    """Smallest cell edge [m] of a Cartesian (blockMesh) mesh: the smallest gap between distinct
+    point coordinates along each non-empty axis (2D: x and y; the one-cell depth is not an edge
+    of the resolution)."""
+    text = (Path(case_dir) / "constant" / "polyMesh" / "points").read_text()
+    # skip the FoamFile header block: the points list starts after its count line
+    m = re.search(r"^\d+\s*\n\(\s*\n", text, re.M)
+    body = text[m.end():]
+    pts = np.array([[float(v) for v in line.strip()[1:-1].split()]
+                    for line in body.splitlines() if line.startswith("(")])
+    edges = []
+    for axis in range(dimensions):
+        u = np.unique(np.round(pts[:, axis], 9))
+        edges.append(np.min(np.diff(u)))
+    return float(min(edges))
