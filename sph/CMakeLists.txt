@@ -14,6 +14,7 @@ add_library(surge_sph
   solver/run_scene.cpp
   solver/run_scene_2d.cpp
   solver/run_scene_3d.cpp
+  solver/startup_checks.cpp
 )
 target_include_directories(surge_sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # -Wno-restrict: GCC 12 reports a false overlap in std::string concatenation (GCC bug 105329).

@@ -12,6 +12,7 @@ add_executable(surge_tests
   test_runs.cpp
   test_dam_break_front.cpp
   test_measurements.cpp
+  test_guard_rails.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_include_directories(surge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -29,3 +30,10 @@ add_test(NAME openfoam_cases
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider validation/openfoam_cases/tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(openfoam_cases PROPERTIES TIMEOUT 900)
+
+# The comparison package (compare/tests): alignment and metrics on synthetic series, readers on stored
+# samples, plots and report.
+add_test(NAME compare
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider compare/tests
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(compare PROPERTIES TIMEOUT 300)

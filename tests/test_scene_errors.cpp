@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <algorithm>
+#include <cmath>
 #include <regex>
 
 #include "core/error.hpp"
 #include "scene/scene.hpp"
 #include "solver/run_scene.hpp"
+#include "solver/startup_checks.hpp"
 #include "support/paths.hpp"
 
 namespace surge {
@@ -155,6 +158,21 @@ TEST(SceneErrors, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
     run_scene(s, opts);
     EXPECT_TRUE(std::filesystem::exists(out / "notes.txt"));  // not ours: left alone
     EXPECT_GT(std::filesystem::file_size(out / "run.json"), 10u);
+}
+
+TEST(StartupWarnings, NameEachParameterOutsideItsSafeRange) {
+    const Scene ok = read_scene(write_scene("warn_ok", valid));
+    const double H = 0.2, c0 = std::sqrt(200 * 9.81 * H);
+    EXPECT_TRUE(startup_warnings(ok, {1.3 * 0.01, c0, H}).empty());
+
+    const Scene bad = read_scene(write_scene("warn_bad", valid), {"kernel.smoothing_length_ratio=2.5", "particle_spacing=0.02"});
+    const auto w = startup_warnings(bad, {2.5 * 0.02, 0.5 * c0, H});
+    auto has = [&](const std::string& text) {
+        return std::any_of(w.begin(), w.end(), [&](const std::string& m) { return m.find(text) != std::string::npos; });
+    };
+    EXPECT_TRUE(has("Mach number")) << ::testing::PrintToString(w);
+    EXPECT_TRUE(has("h/dx = 2.5")) << ::testing::PrintToString(w);
+    EXPECT_FALSE(has("obstacle 'block' is")) << "0.1 m / 0.02 m = 5 spacings across";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Where a particle is with respect to the tank: inside, through a wall (the run is broken), or gone
-// over the walls of an open tank (a splash leaving the domain, as water leaves interFoam's atmosphere).
+// Where a particle is with respect to the solids: inside the fluid region, through a wall of the tank or
+// an obstacle (the run is broken), or gone over the walls of an open tank (a splash leaving the domain,
+// as water leaves interFoam's atmosphere).
 #pragma once
 
 #include <cmath>
@@ -16,6 +17,14 @@ struct EscapeParams {
     bool open_top;
     double ceiling;    // [m] height above which an open tank's particle has left for good
 };
+
+// True when x is deeper than `tolerance` inside the box.
+template <int Dim>
+bool deep_inside(const Vec<Dim>& x, const Box<Dim>& b, double tolerance) {
+    for (int a = 0; a < Dim; ++a)
+        if (x[a] <= b.lo[a] + tolerance || x[a] >= b.hi[a] - tolerance) return false;
+    return true;
+}
 
 template <int Dim>
 Whereabouts whereabouts(const Vec<Dim>& x, const Box<Dim>& tank, const EscapeParams& p) {

@@ -27,8 +27,10 @@ namespace surge {
 template <int Dim>
 struct RunContext {
     Box<Dim> tank;
+    std::vector<Box<Dim>> obstacles;
     DiagnosticsParams diagnostics;
     EscapeParams escape;
+    double density_band;        // [-] a density outside (1 -/+ band) rho0 means the run has broken
     double min_dt;              // [s] a step below this means the run has collapsed
     std::string engine_version;
 };
@@ -76,7 +78,7 @@ public:
                 if (done) break;
                 const double dt = sim_.step();
                 guard_step(dt);
-                check_whereabouts();
+                check_particles();
             }
         } catch (const InstabilityError&) {
             finish(seconds_since(start), "stopped: unstable");
@@ -132,15 +134,23 @@ private:
         throw InstabilityError(s.str());
     }
 
-    // Stops on a particle through a wall; removes splashes that left an open tank, and says so.
-    void check_whereabouts() {
+    // Stops on a particle through a wall or with a density outside the band; removes splashes that
+    // left an open tank, and says so.
+    void check_particles() {
         const auto& f = sim_.fluid();
         std::vector<char> keep(f.size(), 1);
-        long escaped = 0, crossed = 0;
-        std::ostringstream where;
+        long escaped = 0, crossed = 0, dense = 0;
+        std::ostringstream where, density;
         where.precision(4);
+        density.precision(4);
+        const double rho0 = ctx_.diagnostics.rho0;
         for (Index i = 0; i < f.size(); ++i) {
-            const Whereabouts w = whereabouts(f.x[i], ctx_.tank, ctx_.escape);
+            if (std::abs(f.rho[i] / rho0 - 1.0) > ctx_.density_band && dense++ < 5)
+                density << "\n    particle id " << f.id[i] << " at (" << f.x[i].transpose() << ") m, rho = " << f.rho[i]
+                        << " kg/m^3";
+            Whereabouts w = whereabouts(f.x[i], ctx_.tank, ctx_.escape);
+            for (const Box<Dim>& b : ctx_.obstacles)
+                if (deep_inside(f.x[i], b, ctx_.escape.tolerance)) w = Whereabouts::through_wall;
             if (w == Whereabouts::inside) continue;
             if (w == Whereabouts::escaped) {
                 keep[i] = 0;
@@ -154,6 +164,13 @@ private:
         if (crossed > 0)
             stop(std::to_string(crossed) + " particles went through a wall:" + where.str(),
                  "wall penetration: the time step is too large or the wall force too weak for the impact");
+        if (dense > 0) {
+            std::ostringstream band;
+            band << dense << " particles have a density outside " << 1 - ctx_.density_band << "-" << 1 + ctx_.density_band
+                 << " rho0:" << density.str();
+            stop(band.str(), "compression beyond weak compressibility (sound speed too low for the impact) or "
+                             "tensile clumping (particles pulled together by negative pressure)");
+        }
         if (escaped > 0) {
             sim_.remove_particles(keep);
             lost_ += escaped;

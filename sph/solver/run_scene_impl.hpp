@@ -16,6 +16,7 @@
 #include "solver/run_loop.hpp"
 #include "solver/run_scene.hpp"
 #include "solver/simulation.hpp"
+#include "solver/startup_checks.hpp"
 #include "surge_version.hpp"
 
 namespace surge {
@@ -53,6 +54,8 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
     ctx.tank = init.bodies.front().box;
     ctx.diagnostics = DiagnosticsParams{scene.density, g};
     ctx.escape = EscapeParams{0.5 * dx, scene.open_top, init.domain.hi[Dim - 1]};
+    for (std::size_t k = 1; k < init.bodies.size(); ++k) ctx.obstacles.push_back(init.bodies[k].box);
+    ctx.density_band = 0.5;
     ctx.min_dt = 1e-3 * limits.courant * h / c0;
     ctx.engine_version = SURGE_VERSION;
 
@@ -77,6 +80,7 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
         log << "surge " << SURGE_VERSION << ": scene " << scene.name << " (" << Dim << "D), dx = " << dx
             << " m, h = " << h << " m, c0 = " << c0 << " m/s (H = " << H << " m), B = " << eos.B << " Pa\n";
         for (const std::string& note : init.notes) log << "  " << note << "\n";
+        for (const std::string& w : startup_warnings(scene, StartupFacts{h, c0, H})) log << "  warning: " << w << "\n";
         log << "  " << init.fluid.size() << " fluid particles, " << init.walls.x.size() << " wall particles (Type I)"
             << (ghosts.planes.empty() ? ", no ghosts" : ", mirror ghosts (Type II)") << "\n";
     }
