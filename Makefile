@@ -15,8 +15,10 @@ build: deps
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# A small campaign of the default scene: SPH at 6 and 4 mm, interFoam at levels 1 and 2, then the
+# comparison (results/demo/report.md). A few minutes on 2 cores; replaces results/demo/.
 demo: build
-	$(BUILD)/sph/surge run scenes/dam_break_obstacle_2d.toml --output results/demo/sph --overwrite
+	compare/campaign --preset demo --output results/demo --overwrite
 
 clean:
 	rm -rf $(BUILD)

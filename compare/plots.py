@@ -1,0 +1,138 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The comparison plots (PNG). Every legend names method and resolution; axes carry units.
+
+Styles: SPH solid, VOF dashed, the reference VOF run thick, lab data black markers.
+"""
+import matplotlib
+matplotlib.use("Agg")  # files only, no display needed
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+DPI = 110
+
+
+def _style(run, ref):
+    return {"ls": "-" if run.method == "sph" else "--", "lw": 2.2 if run is ref else 1.2,
+            "label": run.label + (" (reference)" if run is ref else "")}
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return path
+
+
+def front(runs, ref, records, lab_fits, path):
+    """x_front [m] vs t [s], and Martin & Moyce's Z vs T with each run's fitted shift dT.
+
+    lab_fits: {run label: metrics.lab_error dict} for the Martin & Moyce record (may be empty).
+    """
+    mm = next((r for r in records if "T_per_s" in r.scales), None)
+    fig, axes = plt.subplots(1, 2 if mm else 1, figsize=(12 if mm else 6.5, 4.6), squeeze=False)
+    ax = axes[0, 0]
+    for run in runs:
+        s = run.measurements.get("surge_front")
+        if s is not None:
+            ax.plot(s.time, s["x_front"], **_style(run, ref))
+    for rec in records:
+        fit = lab_fits.get(ref.label) if ref is not None else None
+        shift = fit["shift_s"] if fit else 0.0
+        how = f"shifted by {-shift * 1e3:+.0f} ms (fit to {ref.label})" if fit else "lab clock"
+        ax.plot(rec.time - shift, rec.value, "ko", ms=4, mfc="none", label=f"{rec.name}, {how}")
+    ax.set_xlabel("t [s] (0 = release)")
+    ax.set_ylabel("x_front [m]")
+    ax.set_title("Surge front")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    if mm:
+        a, rate = mm.scales["a"], mm.scales["T_per_s"]
+        ax = axes[0, 1]
+        for run in runs:
+            s = run.measurements.get("surge_front")
+            fit = lab_fits.get(run.label)
+            if s is None:
+                continue
+            dT = fit["shift_T"] if fit else 0.0
+            st = _style(run, ref)
+            st["label"] += f", dT = {dT:+.3f}"
+            keep = s.time * rate + dT <= 4.0
+            ax.plot(s.time[keep] * rate + dT, s["x_front"][keep] / a, **st)
+        ax.plot(mm.time * rate, mm.value / a, "ko", ms=4, mfc="none", label=mm.name)
+        ax.plot(mm.time[mm.selected] * rate, mm.value[mm.selected] / a, "ko", ms=5,
+                label="points in the error window")
+        ax.set_xlabel("T = (t + shift) sqrt(2g/a) [-]")
+        ax.set_ylabel("Z = x_front / a [-]")
+        ax.set_title(f"Martin & Moyce variables (a = {a:g} m), one fitted shift per run")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def columns(runs, ref, measurement, path, ylabel, title, t_max=None):
+    """One panel per column of a measurement (pressure sensors, force components) vs t [s]."""
+    names = []
+    for run in runs:
+        s = run.measurements.get(measurement)
+        names += [n for n in (s.columns if s else []) if n not in names]
+    if not names:
+        return None
+    ncol = min(3, len(names))
+    nrow = (len(names) + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.8 * ncol, 3.4 * nrow), squeeze=False)
+    for i, name in enumerate(names):
+        ax = axes[i // ncol, i % ncol]
+        for run in runs:
+            s = run.measurements.get(measurement)
+            if s is not None and name in s.columns:
+                ax.plot(s.time, s[name], **_style(run, ref))
+        unit = next(r.measurements[measurement].units[name] for r in runs
+                    if measurement in r.measurements and name in r.measurements[measurement].columns)
+        ax.set_title(f"{title} {name}")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(f"{ylabel} [{unit}]")
+        if t_max:
+            ax.set_xlim(0, t_max)
+        ax.grid(alpha=0.3)
+        if i == 0:
+            ax.legend(fontsize=7)
+    for j in range(len(names), nrow * ncol):
+        axes[j // ncol, j % ncol].axis("off")
+    return _save(fig, path)
+
+
+def pareto_front(points):
+    """Indices of the non-dominated (wall time, error) points: no other run is faster and better."""
+    order = sorted(range(len(points)), key=lambda i: (points[i][0], points[i][1]))
+    front, best = [], np.inf
+    for i in order:
+        if points[i][1] < best:
+            front.append(i)
+            best = points[i][1]
+    return front
+
+
+def speed_vs_error(entries, path):
+    """Wall time [s] (log) vs front error [m], one marker per run, Pareto front per error measure.
+
+    entries: metrics.json run entries. Runs without a value for an error are left out of that panel.
+    """
+    panels = [("front_rms_error_lab_m", "front RMS error vs Martin & Moyce [m]"),
+              ("front_rms_error_vof_m", "front RMS error vs finest VOF [m]")]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.6))
+    for ax, (key, ylabel) in zip(axes, panels):
+        pts = [(e["wall_s"], e[key], e) for e in entries
+               if e.get("wall_s") and e.get(key) is not None and not (key.endswith("vof_m") and e["label"] == e["reference"])]
+        for w, err, e in pts:
+            ax.plot(w, err, "o" if e["method"] == "sph" else "s", ms=7, label=e["label"])
+            ax.annotate(e["label"], (w, err), fontsize=7, xytext=(4, 4), textcoords="offset points")
+        idx = pareto_front([(p[0], p[1]) for p in pts])
+        if idx:
+            ax.step([pts[i][0] for i in idx], [pts[i][1] for i in idx], "k:", where="post",
+                    label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time [s] (log)")
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    return _save(fig, path)
