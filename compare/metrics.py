@@ -76,6 +76,16 @@ def lab_error(run, record):
            "points": int(np.sum(np.isfinite(err)))}
     if "T_per_s" in record.scales:
         out["shift_T"] = shift * record.scales["T_per_s"]
+    if record.scales.get("peak"):
+        # Peak of the run over the lab window, on the lab clock (t_run + shift), against the lab's.
+        in_window = (t_run + shift >= t_ref.min()) & (t_run + shift <= t_ref.max()) & np.isfinite(y_run)
+        if np.any(in_window):
+            k = np.argmax(np.where(in_window, y_run, -np.inf))
+            out["run_peak"], out["run_peak_time_s"] = float(y_run[k]), float(t_run[k] + shift)
+        k = int(np.argmax(y_ref))
+        out["lab_peak"], out["lab_peak_time_s"] = float(y_ref[k]), float(t_ref[k])
+        if "run_peak" in out:
+            out["peak_rel_error_lab"] = (out["run_peak"] - out["lab_peak"]) / abs(out["lab_peak"])
     return out
 
 

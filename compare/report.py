@@ -105,6 +105,17 @@ def _scene(scene, runs, out_dir, result):
                    "(s > 0: the lab clock started before the numerical release)."]
         if any(l["shift_at_bound"] for e in entries for l in e["lab"]):
             md.append("**Warning:** a fitted shift sits at its bound; the fit is not trustworthy.")
+    others = [(e, l) for e in entries for l in e["lab"] if "shift_T" not in l]
+    if others:
+        md += ["", "### Against the other laboratory records", "",
+               "One time shift s fitted per run and record (t_lab = t_run + s); peaks over the lab window, on the lab clock.", "",
+               "| run | record | RMS error | shift [ms] | run peak (t [s]) | lab peak (t [s]) | peak rel. error |",
+               "|---|---|---|---|---|---|---|"]
+        for e, l in others:
+            rp = f"{_fmt(l.get('run_peak'), 1, 3)} ({_fmt(l.get('run_peak_time_s'), 1, 3)})" if "run_peak" in l else "–"
+            lp = f"{_fmt(l.get('lab_peak'), 1, 3)} ({_fmt(l.get('lab_peak_time_s'), 1, 3)})" if "lab_peak" in l else "–"
+            md.append(f"| {e['label']} | {l['record']} | {_fmt(l['rms'], 1, 4)} | {_fmt(l['shift_s'], 1e3, 1, True)} "
+                      f"| {rp} | {lp} | {_fmt(l.get('peak_rel_error_lab'), 100, 1, True)}{' %' if 'peak_rel_error_lab' in l else ''} |")
     sensors = sorted({s for e in entries for s in e["sensors"]}, key=lambda s: (len(s), s))
     if sensors:
         md += ["", "### Impact pressure per sensor", "",

@@ -86,3 +86,21 @@ def test_lab_error_recovers_shift_of_martin_moyce():
     assert e["shift_s"] == pytest.approx(0.025, abs=1e-4)
     assert e["shift_T"] == pytest.approx(0.025 * np.sqrt(2 * 9.81 / 0.1461), abs=2e-3)
     assert e["rms"] < 1e-5 and e["points"] == 3
+
+
+def test_lab_error_peak_and_shift_of_a_force_record():
+    """A run whose force is the lab record delayed by 50 ms and scaled by 1.2: the fit recovers the
+    shift, and the peak is compared on the lab clock."""
+    lab_t = np.linspace(0.0, 1.5, 301)
+    lab_F = 30.0 * np.exp(-((lab_t - 0.4) / 0.05) ** 2) + 15.0 * (lab_t > 0.4)
+    record = lab_data.LabRecord(name="synthetic force", measurement="force", quantity="Fx", unit="N", time=lab_t,
+                                value=lab_F, selected=np.ones(lab_t.shape, bool), time_origin_uncertain=True,
+                                max_shift_s=0.2, scales={"peak": True})
+    t = np.arange(0.0, 1.6, 1e-3)
+    F = 1.2 * np.interp(t - 0.05, lab_t, lab_F, left=0.0)
+    run = make_run("sph", t, force={"Fx": F})
+    e = metrics.lab_error(run, record)
+    assert e["shift_s"] == pytest.approx(-0.05, abs=2e-3)
+    assert e["lab_peak"] == pytest.approx(lab_F.max()) and e["lab_peak_time_s"] == pytest.approx(0.4, abs=0.006)
+    assert e["run_peak_time_s"] == pytest.approx(0.4, abs=0.006)
+    assert e["peak_rel_error_lab"] == pytest.approx(0.2, abs=0.01)

@@ -63,3 +63,16 @@ def test_martin_moyce_scaling():
     assert rec.value[0] == pytest.approx(1.11 * 0.1461) and rec.time[0] == pytest.approx(0.41 / rate)
     assert rec.time_origin_uncertain and rec.max_shift_s == pytest.approx(0.5 / rate)
     assert lab_data.records_for("no_such_scene") == []
+
+
+def test_yeh_petroff_and_koshizuka_oka_records():
+    force, velocity = lab_data.records_for("tall_column_3d")
+    assert (force.measurement, force.quantity, force.time.size) == ("force", "Fx", 329)
+    assert np.all(np.diff(force.time) >= 0)  # digitised points sorted by time
+    assert force.value.max() == pytest.approx(33.1, abs=0.1)  # the README's maximum, 33.1 N at 0.396 s
+    assert (velocity.measurement, velocity.quantity, velocity.time.size) == ("velocity", "ux", 144)
+    ko = lab_data.records_for("wall_impact_2d")[1]
+    # DualSPHysics' copy is scaled to L = 1 m; at L = 0.4 m its first point T = 0.408, Z = 1.128.
+    assert ko.scales["a"] == 0.4
+    assert ko.time[0] * ko.scales["T_per_s"] == pytest.approx(0.408, abs=0.002)
+    assert ko.value[0] / 0.4 == pytest.approx(1.128)
