@@ -105,7 +105,7 @@ private:
     void log_line(const Diagnostics& d, double wall) {
         if (!opts_.log) return;
         const double pps = wall > 0 ? sim_.fluid().size() * double(sim_.steps()) / wall : 0;
-        const double eta = sim_.time() > 0 ? wall * (scene_.end_time - sim_.time()) / sim_.time() : 0;
+        const double eta = sim_.time() > 0 ? std::max(0.0, wall * (scene_.end_time - sim_.time()) / sim_.time()) : 0;
         char b[320];
         std::snprintf(b, sizeof b,
                       "t = %8.5f s  dt = %.3e s  steps %7ld  particles %ld  %.3g particle-steps/s  "
