@@ -46,11 +46,21 @@ def _order(runs):
     return sorted(runs, key=lambda r: (r.method, -r.resolution_m))
 
 
+def distinct_labels(runs):
+    """Runs that would share a legend label (e.g. two SPH model variants at the same spacing) get
+    their folder name added, so tables and plots can tell them apart."""
+    labels = [r.label for r in runs]
+    for r in runs:
+        if labels.count(r.label) > 1:
+            r.info["resolution_label"] = f"{r.info.get('resolution_label', '')} ({r.path.name})"
+    return runs
+
+
 def build(run_dirs, out_dir):
     """Read the runs, write everything into out_dir; returns the metrics dict."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    runs = [read_run(d) for d in run_dirs]
+    runs = distinct_labels([read_run(d) for d in run_dirs])
     result = {"generated_by": "compare/report", "definitions": DEFINITIONS, "references": {},
               "runs": [], "plots": [], "notes": []}
     md = ["<!-- SPDX-License-Identifier: BSD-3-Clause -->", "# Comparison report", "",

@@ -60,3 +60,15 @@ def test_campaign_dry_run_and_refusals(tmp_path):
         campaign.prepare_output(tmp_path / "full", overwrite=False)
     with pytest.raises(ValueError, match="repository"):
         campaign.prepare_output(COMPARE.parent, overwrite=True)
+
+
+def test_runs_with_the_same_label_are_told_apart(tmp_path):
+    import shutil
+    from results_reader import read_run
+    from report import distinct_labels
+    a, b = tmp_path / "baseline", tmp_path / "with_delta"
+    shutil.copytree(DATA / "sph_sample", a)
+    shutil.copytree(DATA / "sph_sample", b)
+    runs = distinct_labels([read_run(a), read_run(b)])
+    assert runs[0].label != runs[1].label
+    assert runs[0].label.endswith("(baseline)") and runs[1].label.endswith("(with_delta)")
