@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: deps build test demo clean
+.PHONY: deps build test demo stability clean
 
 deps:
 	scripts/install-deps
@@ -19,6 +19,11 @@ test: build
 # comparison (results/demo/report.md). A few minutes on 2 cores; replaces results/demo/.
 demo: build
 	compare/campaign --preset demo --output results/demo --overwrite
+
+# The stability hard cases under each model choice (long: an hour or more on 2 cores); the table goes
+# to results/stability/report.md.
+stability: build
+	stability/run --output results/stability --overwrite
 
 clean:
 	rm -rf $(BUILD)
