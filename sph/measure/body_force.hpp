@@ -28,7 +28,7 @@ struct BodyForce {
         Vec<Dim> force = Vec<Dim>::Zero();
         for (Index i = 0; i < f.size(); ++i) {
             if (!reach.contains(f.x[i])) continue;
-            const ParticleRef<Dim> p_i{f.x[i], f.v[i], f.rho[i], f.p[i], f.p[i] / (f.rho[i] * f.rho[i])};
+            const ParticleRef<Dim> p_i = particle_ref(f, i);
             FluidRates<Dim> acc;
             sim.source_cells().for_each_candidate(f.x[i], [&](Index j) {
                 if (src.body[j] != body) return;

@@ -16,6 +16,13 @@ struct ParticleRef {
     Real p_rho2;  // p / rho^2
 };
 
+// Particle i of f as its neighbour loop sees it; the solver and the body-force measurement share it,
+// so a measured force is made of exactly the interactions the solver applied.
+template <int Dim>
+SURGE_HD ParticleRef<Dim> particle_ref(const FluidParticles<Dim>& f, Index i) {
+    return {f.x[i], f.v[i], f.rho[i], f.p[i], f.p[i] / (f.rho[i] * f.rho[i])};
+}
+
 template <class PhysicsT, int Dim = PhysicsT::dim>
 SURGE_HD Pair<Dim> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, const SourceBlock<Dim>& s,
                              Index j, const Vec<Dim>& r_ij, Real r2) {

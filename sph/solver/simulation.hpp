@@ -108,8 +108,7 @@ private:
         const PhysicsT& phys = phys_;
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
-            const ParticleRef<Dim> p_i{f.x[i], f.v[i], f.rho[i], f.p[i], f.p[i] / (f.rho[i] * f.rho[i])};
-            rates[i] = fluid_rates(phys, p_i, nb);
+            rates[i] = fluid_rates(phys, particle_ref(f, i), nb);
         }
     }
 
