@@ -86,6 +86,9 @@ def convert(output_dir):
     output_dir = Path(output_dir)
     case = output_dir / "case"
     info = json.loads((case / "run_info.json").read_text())
+    if info.get("wall_s") is None:
+        raise ValueError("%s: the run was cut off before interFoam finished (run_info.json has "
+                         "no wall_s); continue it with `run ... --resume`" % case)
     cfg = info["scene_config"]
     pp = case / "postProcessing"
     (output_dir / "measurements").mkdir(exist_ok=True)

@@ -43,3 +43,20 @@ def min_cell_edge(case_dir, dimensions):
         u = np.unique(np.round(pts[:, axis], 9))
         edges.append(np.min(np.diff(u)))
     return float(min(edges))
+
+
+def log_segment(log_path):
+    """The part of a run an interFoam log covers, for a segment that was cut off (no wall time
+    recorded by `run`): start time (`Create mesh for time =`), the last time step reached,
+    the last `ClockTime` [s] and the ranks (`nProcs`). None for a log that never started its
+    time loop."""
+    text = Path(log_path).read_text(errors="replace")
+    start = re.search(r"^Create mesh for time = (\S+)", text, re.M)
+    times = re.findall(r"^Time = (\S+)", text, re.M)
+    clocks = re.findall(r"ClockTime = (\S+) s", text)
+    if not (start and times and clocks):
+        return None
+    procs = re.search(r"^nProcs\s*:\s*(\d+)", text, re.M)
+    return {"from_s": float(start.group(1)), "to_s": float(times[-1]),
+            "wall_s": float(clocks[-1]), "threads": int(procs.group(1)) if procs else 1,
+            "cut_off": True}

@@ -73,28 +73,30 @@ def run_case(scene, level, output, nprocs=1, end_time=None, wet_layer="auto", lo
     log("run: " + " ".join(set_fields))
     run_foam(case, set_fields)
 
+    info = {
+        "scene_config": cfg,
+        "level": level,
+        "end_time_s": end,
+        "wall_s": None,   # filled in when interFoam returns; None marks a run cut off
+        "threads": nprocs,
+        "resolution_m": mesh_info.min_cell_edge(case, cfg["dimensions"]),
+        "wet_layer": wet,
+    }
+    # written before solving, so that a run cut off mid-way can be continued with --resume
+    info_path = case / "run_info.json"
+    info_path.write_text(json.dumps(info, indent=2) + "\n")
     if nprocs > 1:
         case_copy.set_subdomains(case, nprocs)
         log("run: decomposePar (%d)" % nprocs)
         run_foam(case, ["decomposePar", "-force"])
     log("run: interFoam to t = %g s" % end)
-    wall = run_foam(case, ["interFoam"], nprocs=nprocs)
+    info["wall_s"] = run_foam(case, ["interFoam"], nprocs=nprocs)
     if nprocs > 1:
         # the function objects already wrote postProcessing/ from the master; reconstruct the
         # last fields so that the case can be opened without the processor folders
         log("run: reconstructPar -latestTime")
         run_foam(case, ["reconstructPar", "-latestTime"])
-
-    info = {
-        "scene_config": cfg,
-        "level": level,
-        "end_time_s": end,
-        "wall_s": wall,
-        "threads": nprocs,
-        "resolution_m": mesh_info.min_cell_edge(case, cfg["dimensions"]),
-        "wet_layer": wet,
-    }
-    (case / "run_info.json").write_text(json.dumps(info, indent=2) + "\n")
+    info_path.write_text(json.dumps(info, indent=2) + "\n")
     log("run: converting function-object output")
     return foam_to_results.convert(output)
 
@@ -108,6 +110,29 @@ def latest_time(case):
         except ValueError:
             pass
     return max(times)[1] if times else None
+
+
+def recorded_segments(case, info):
+    """The segments a run has had so far: those `run` recorded, then one per interFoam log it
+    could not record because the run was cut off (read from the log: from, last time step,
+    ClockTime, ranks; marked cut_off). A run never resumed is its first segment."""
+    segments = info.get("segments")
+    if segments is None:
+        if info.get("wall_s") is not None:
+            segments = [{"from_s": 0.0, "to_s": info["end_time_s"], "wall_s": info["wall_s"],
+                         "threads": info["threads"]}]
+        else:
+            segments = []
+    while True:
+        n = len(segments) + 1
+        log_path = Path(case) / ("log.interFoam" if n == 1 else "log.interFoam.%d" % n)
+        if not log_path.exists():
+            return segments
+        segment = mesh_info.log_segment(log_path)
+        if segment is None:   # cut off before its first time step: nothing to count
+            segment = {"from_s": None, "to_s": None, "wall_s": 0.0, "threads": 1,
+                       "cut_off": True}
+        segments.append(segment)
 
 
 def resume_case(output, scene, level, nprocs=1, end_time=None, log=print):
@@ -147,9 +172,7 @@ def resume_case(output, scene, level, nprocs=1, end_time=None, log=print):
         raise ValueError("%s: expected one `startFrom` entry" % control)
     control.write_text(text)
     case_copy.set_end_time(case, end)
-    # a run never resumed is its first segment
-    segments = info.get("segments") or [{"from_s": 0.0, "to_s": info["end_time_s"],
-                                         "wall_s": info["wall_s"], "threads": info["threads"]}]
+    segments = recorded_segments(case, info)
     log_name = "interFoam.%d" % (len(segments) + 1)
     if nprocs > 1:
         case_copy.set_subdomains(case, nprocs)

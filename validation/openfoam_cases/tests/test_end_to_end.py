@@ -2,8 +2,11 @@
 """The level-1 dam break runs with its one command (full 1 s, about 15-20 s on 2 cores) and
 yields every measurement with plausible values; the command refuses bad arguments."""
 import json
+import os
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -140,6 +143,38 @@ def test_resume_continues_a_cut_off_run(tmp_path, openfoam):
     again = run_cmd("dam_break_obstacle_2d", "--level", "1", "--output", str(out), "--resume",
                     "--end-time", "0.1")
     assert again.returncode != 0 and "nothing to do" in again.stderr
+
+
+def test_resume_after_the_run_was_killed(tmp_path, openfoam):
+    """A run killed mid-solve (as at the end of a session) is continued from its latest written
+    time; the killed segment is recorded from its log (cut_off), so its wall time is counted
+    and its log is not overwritten."""
+    out = tmp_path / "killed"
+    proc = subprocess.Popen([sys.executable, RUN, "dam_break_obstacle_2d", "--level", "1",
+                             "--output", str(out), "--end-time", "0.3"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.monotonic() + 120
+    while not (out / "case" / "0.1").is_dir() and time.monotonic() < deadline:
+        assert proc.poll() is None, "the run ended before it could be killed"
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert (out / "case" / "0.1").is_dir() and not (out / "run.json").exists()
+    killed_log = (out / "case" / "log.interFoam").read_text()
+
+    resumed = run_cmd("dam_break_obstacle_2d", "--level", "1", "--output", str(out), "--resume",
+                      "--end-time", "0.3")
+    assert resumed.returncode == 0, resumed.stderr + resumed.stdout
+    run = json.loads((out / "run.json").read_text())
+    first, second = run["segments"]
+    assert first["cut_off"] and first["from_s"] == 0.0 and first["to_s"] >= 0.1
+    assert second["from_s"] >= 0.1 and second["to_s"] == 0.3 and "cut_off" not in second
+    assert run["wall_s"] == pytest.approx(first["wall_s"] + second["wall_s"], abs=1e-3)
+    assert (out / "case" / "log.interFoam").read_text() == killed_log
+    _, d = load(out / "measurements" / "surge_front.csv")
+    assert np.all(np.diff(d[:, 0]) > 0)
+    assert d[0, 0] == pytest.approx(0.0, abs=1e-3) and d[-1, 0] == pytest.approx(0.3, abs=1e-3)
 
 
 @pytest.mark.parametrize("args, message", [
