@@ -50,7 +50,8 @@ def summarise(run_dir, t_max=np.inf):
     run to different end times are compared over the same window."""
     run_dir = Path(run_dir)
     run = json.loads((run_dir / "run.json").read_text())
-    out = {"run": run, "dir": str(run_dir), "arrival": {}, "peaks": {}, "front": None}
+    out = {"run": run, "dir": str(run_dir), "arrival": {}, "peaks": {}, "first_wet": {},
+           "front": None}
     m = run_dir / "measurements"
     if (m / "surge_front.csv").exists():
         _, d = read_csv(m / "surge_front.csv")
@@ -68,6 +69,16 @@ def summarise(run_dir, t_max=np.inf):
                 if name == "force":  # forces also peak negative (returning wave, jet landing)
                     k = int(np.nanargmin(col))
                     out["peaks"][h.replace(" [", " min [")] = (float(col[k]), float(d[k, 0]))
+    if (m / "velocity.csv").exists():
+        # the probe is nan until water reaches it: its first wet reading and the peak after
+        head, d = read_csv(m / "velocity.csv")
+        d = d[d[:, 0] <= t_max + 1e-9]
+        for j, h in enumerate(head[1:], start=1):
+            wet = np.nonzero(np.isfinite(d[:, j]))[0]
+            if wet.size:
+                out["first_wet"][h] = (float(d[wet[0], j]), float(d[wet[0], 0]))
+                k = int(np.nanargmax(d[:, j]))
+                out["peaks"][h] = (float(d[k, j]), float(d[k, 0]))
     return out
 
 
@@ -97,6 +108,8 @@ def main(dirs):
             print("  front reaches x = %.3f m at t = %.4f s" % (xa, ta))
         for h, (v, t) in r["peaks"].items():
             print("  peak %-10s %12.2f at t = %.4f s" % (h, v, t))
+        for h, (v, t) in r["first_wet"].items():
+            print("  first wet %-5s %12.2f at t = %.4f s" % (h, v, t))
     fine = runs[-1]
     for r in runs[:-1]:
         print("\nlevel %d vs level %d:" % (r["run"]["level"], fine["run"]["level"]))
@@ -110,9 +123,22 @@ def main(dirs):
                       % (front_difference(r["front"], fine["front"], t_obst), x_end, t_obst))
         for xa, ta in r["arrival"].items():
             print("  arrival at x = %.3f m: dt = %+.4f s" % (xa, ta - fine["arrival"][xa]))
+        def unit(h):
+            return h[h.find("["):]
         for h, (v, _) in r["peaks"].items():
+            if h not in fine["peaks"]:
+                continue
             vf = fine["peaks"][h][0]
-            print("  peak %-10s %+7.1f %% (%.2f vs %.2f)" % (h, 100 * (v - vf) / abs(vf), v, vf))
+            scale = max(abs(w) for k, (w, _) in fine["peaks"].items() if unit(k) == unit(h))
+            if abs(vf) < 0.05 * scale:   # a component near zero (Fz in 3D): a ratio means nothing
+                print("  peak %-10s %+9.2f    (%.2f vs %.2f)" % (h, v - vf, v, vf))
+            else:
+                print("  peak %-10s %+7.1f %% (%.2f vs %.2f)" % (h, 100 * (v - vf) / abs(vf), v, vf))
+        for h, (v, t) in r["first_wet"].items():
+            if h in fine["first_wet"]:
+                vf, tf = fine["first_wet"][h]
+                print("  first wet %-5s %+7.1f %% (%.2f vs %.2f), dt = %+.4f s"
+                      % (h, 100 * (v - vf) / abs(vf), v, vf, t - tf))
     if scene in MARTIN_MOYCE:
         a, x_max = MARTIN_MOYCE[scene]
         print("\nMartin & Moyce table 2 (T = t sqrt(2g/a), a = %.4f m, Z = x/a; 1 <= T_exp <= 3, x < %.3f m):"
