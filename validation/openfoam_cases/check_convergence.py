@@ -82,6 +82,11 @@ def summarise(run_dir, t_max=np.inf):
     return out
 
 
+def unit(header):
+    """The unit part of a CSV header, "[N]" of "Fx min [N]"."""
+    return header[header.find("["):]
+
+
 def front_difference(a, b, t_max=None):
     """Max |x_a - x_b| over the coarser's sample times (both sampled every 1 ms)."""
     ta, xa = a[:, 0], a[:, 1]
@@ -123,8 +128,6 @@ def main(dirs):
                       % (front_difference(r["front"], fine["front"], t_obst), x_end, t_obst))
         for xa, ta in r["arrival"].items():
             print("  arrival at x = %.3f m: dt = %+.4f s" % (xa, ta - fine["arrival"][xa]))
-        def unit(h):
-            return h[h.find("["):]
         for h, (v, _) in r["peaks"].items():
             if h not in fine["peaks"]:
                 continue

@@ -112,6 +112,11 @@ def latest_time(case):
     return max(times)[1] if times else None
 
 
+def segment_log(n):
+    """interFoam's log name for segment n (1-based): log.interFoam, log.interFoam.2, ..."""
+    return "interFoam" if n == 1 else "interFoam.%d" % n
+
+
 def recorded_segments(case, info):
     """The segments a run has had so far: those `run` recorded, then one per interFoam log it
     could not record because the run was cut off (read from the log: from, last time step,
@@ -125,7 +130,7 @@ def recorded_segments(case, info):
             segments = []
     while True:
         n = len(segments) + 1
-        log_path = Path(case) / ("log.interFoam" if n == 1 else "log.interFoam.%d" % n)
+        log_path = Path(case) / ("log." + segment_log(n))
         if not log_path.exists():
             return segments
         segment = mesh_info.log_segment(log_path)
@@ -173,7 +178,7 @@ def resume_case(output, scene, level, nprocs=1, end_time=None, log=print):
     control.write_text(text)
     case_copy.set_end_time(case, end)
     segments = recorded_segments(case, info)
-    log_name = "interFoam.%d" % (len(segments) + 1)
+    log_name = segment_log(len(segments) + 1)
     if nprocs > 1:
         case_copy.set_subdomains(case, nprocs)
         log("run: decomposePar -latestTime (%d)" % nprocs)
