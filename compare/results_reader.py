@@ -12,6 +12,9 @@ from pathlib import Path
 
 import numpy as np
 
+# Model variants of a scene: surge names a run after its scene file, so scenes/<scene>_<variant>.toml
+# gives the scene name "<scene>_<variant>"; it is compared with <scene>'s VOF runs and lab data.
+VARIANTS = ("modern",)
 _HEADER = re.compile(r"^\s*(?P<name>[^\[\]]+?)\s*\[(?P<unit>[^\]]*)\]\s*$")
 
 
@@ -72,7 +75,13 @@ class Run:
 
     @property
     def scene(self):
-        return self.info["scene"]
+        """The scene compared against (a variant's base scene)."""
+        return split_variant(self.info["scene"])[0]
+
+    @property
+    def variant(self):
+        """The model variant ("modern") or None for the scene as shipped."""
+        return split_variant(self.info["scene"])[1]
 
     @property
     def resolution_m(self):
@@ -80,8 +89,9 @@ class Run:
 
     @property
     def label(self):
-        """Legend text naming method and resolution, e.g. 'SPH dx = 4 mm', 'VOF level 2'."""
-        return f"{self.method.upper()} {self.info.get('resolution_label', self.path.name)}"
+        """Legend text naming method, variant and resolution, e.g. 'SPH modern dx = 4 mm', 'VOF level 2'."""
+        variant = f"{self.variant} " if self.variant else ""
+        return f"{self.method.upper()} {variant}{self.info.get('resolution_label', self.path.name)}"
 
     @property
     def size(self):
@@ -100,6 +110,14 @@ class Run:
         """VOF: the OpenFOAM case folder OUTPUT/case/ (None if absent)."""
         case = self.path / "case"
         return case if case.is_dir() else None
+
+
+def split_variant(scene):
+    """("dam_break_obstacle_2d", "modern") for "dam_break_obstacle_2d_modern"; (scene, None) otherwise."""
+    for v in VARIANTS:
+        if scene.endswith("_" + v):
+            return scene[:-len(v) - 1], v
+    return scene, None
 
 
 def read_run(path):

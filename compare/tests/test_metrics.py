@@ -1,10 +1,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Metrics on synthetic runs with known answers: impact window, impulse, relative and front errors."""
+"""Metrics on synthetic runs with known answers: impact window, shared window, rise time, impulse,
+relative and front errors."""
+from math import erf
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+import filters
 import lab_data
 import metrics
 from results_reader import Run, Series
@@ -61,7 +64,70 @@ def test_sensor_metrics_against_reference_shifted_scaled():
     m = metrics.sensor_metrics(run, ref, "pressure")["P1"]
     assert m["peak_rel_error_vof"] == pytest.approx(0.5, abs=1e-3)
     assert m["peak_time_error_vof_s"] == pytest.approx(0.01, abs=1e-4)
-    assert m["impulse_rel_error_vof"] == pytest.approx(0.5, abs=5e-3)
+    # the filter is linear and the same for both: the scaled, shifted pulse keeps its ratio and shift
+    assert m["filtered_peak_rel_error_vof"] == pytest.approx(0.5, abs=2e-3)
+    assert m["filtered_peak_time_error_vof_s"] == pytest.approx(0.01, abs=1e-4)
+    # both integrate over the reference's window, which holds less of the later pulse's tail
+    start, end = m["window_s"]
+    assert m["window_s"] == metrics.sensor_metrics(ref, ref, "pressure")["P1"]["window_s"]
+    part = lambda t0: erf((end - t0) / 0.005) - erf((start - t0) / 0.005)  # noqa: E731
+    assert m["impulse_rel_error_vof"] == pytest.approx(1.5 * part(0.11) / part(0.1) - 1, abs=2e-3)
+
+
+def ringing(t, seed, amplitude=800.0):
+    """SPH-like acoustic noise: a few random-phase modes between 200 and 1000 Hz."""
+    rng = np.random.default_rng(seed)
+    f, phase = rng.uniform(200, 1000, 6), rng.uniform(0, 2 * np.pi, 6)
+    return amplitude * np.sum(np.sin(2 * np.pi * f[:, None] * t + phase[:, None]), axis=0), f, phase
+
+
+def test_shared_window_is_the_references_for_runs_with_different_noise():
+    t_ref = np.arange(0, 0.3, 2e-4)
+    ref = make_run("vof", t_ref, pressure={"P1": pulse(t_ref)})
+    own_ref = metrics.pulse_metrics(t_ref, pulse(t_ref))
+    rng = np.random.default_rng(3)
+    for seed, scale, t0 in ((1, 1.2, 0.104), (2, 0.8, 0.097)):
+        t = np.cumsum(rng.uniform(1e-5, 5e-5, 9000))   # non-uniform steps, like SPH
+        noise, f, phase = ringing(t, seed)
+        run = make_run("sph", t, pressure={"P1": scale * pulse(t, t0=t0) + noise})
+        m = metrics.sensor_metrics(run, ref, "pressure")["P1"]
+        assert m["window_s"] == own_ref["window_s"] and m["window_from"] == ref.label
+        start, end = m["window_s"]
+        # exact integral of the run's own (raw) series over that window: pulse by erf, modes by cos
+        w = 2 * np.pi * f
+        expect = scale * 1000 * 0.005 * np.sqrt(np.pi) / 2 * (erf((end - t0) / 0.005) - erf((start - t0) / 0.005)) \
+            + 800 * np.sum((np.cos(w * start + phase) - np.cos(w * end + phase)) / w)
+        assert m["impulse"] == pytest.approx(expect, rel=2e-3)
+        assert m["raw_to_filtered_ratio"] > 1.5   # the ringing lifts the raw peak, the filter removes it
+        assert m["filtered_peak_rel_error_vof"] == pytest.approx(scale - 1, abs=0.03)
+
+
+def test_without_reference_each_run_uses_its_own_filtered_window():
+    t = np.arange(0, 0.3, 1e-4)
+    run = make_run("sph", t, pressure={"P1": pulse(t, t0=0.15)})
+    m = metrics.sensor_metrics(run, None, "pressure")["P1"]
+    tf, yf = filters.lowpass(t, pulse(t, t0=0.15))
+    own = metrics.impact(tf, yf)
+    assert m["window_from"] == "own" and m["window_s"] == [own["window_start_s"], own["window_end_s"]]
+    assert m["window_s"][1] == pytest.approx(own["peak_time_s"] + metrics.IMPACT_AFTER_S)
+    assert m["peak_rel_error_vof"] is None and m["impulse_rel_error_vof"] is None
+
+
+def test_rise_time_of_a_linear_ramp():
+    t = np.linspace(0, 0.4, 575)         # the peak (0.2 s) on a sample, the crossings between samples
+    ramp = 1000 * np.interp(t, [0.0, 0.1, 0.2, 0.25, 0.4], [0, 0, 1, 0, 0])
+    assert metrics.rise_time(t, ramp) == pytest.approx(0.8 * 0.1, abs=1e-9)
+    # through the filter: a 100 ms ramp is far slower than 100 Hz, its 10-90 % rise stays 80 ms
+    t = np.arange(0, 1.0, 2e-5)
+    slow = 1000 * np.interp(t, [0.0, 0.3, 0.4], [0, 0, 1]) * np.exp(-np.clip(t - 0.4, 0, None) / 0.2)
+    assert metrics.pulse_metrics(t, slow)["rise_time_s"] == pytest.approx(0.08, abs=1e-3)
+
+
+def test_mean_filtered_peak_error_over_p1_to_p3():
+    sensors = {"P1": {"filtered_peak_rel_error_vof": -0.2}, "P2": {"filtered_peak_rel_error_vof": 0.4},
+               "P3": {"filtered_peak_rel_error_vof": None}, "P4": {"filtered_peak_rel_error_vof": 5.0}}
+    assert metrics.mean_abs_filtered_peak_error(sensors) == pytest.approx(0.3)
+    assert metrics.mean_abs_filtered_peak_error({"P4": {"filtered_peak_rel_error_vof": 1.0}}) is None
 
 
 def test_front_error_vs_reference_constant_offset_and_free_run():
