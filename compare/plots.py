@@ -8,6 +8,8 @@ matplotlib.use("Agg")  # files only, no display needed
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+import filters  # noqa: E402
+
 DPI = 110
 
 
@@ -69,8 +71,12 @@ def front(runs, ref, records, lab_fits, path):
     return _save(fig, path)
 
 
-def columns(runs, ref, measurement, path, ylabel, title, t_max=None):
-    """One panel per column of a measurement (pressure sensors, force components) vs t [s]."""
+def columns(runs, ref, measurement, path, ylabel, title, filter_hz=None, t_max=None):
+    """One panel per column of a measurement (pressure sensors, force components) vs t [s].
+
+    filter_hz: draw each run filtered (filters.lowpass, in the run's style) over its raw series
+    (thin, light, same colour); the y axis then spans the filtered series and clips the raw ringing.
+    """
     names = []
     for run in runs:
         s = run.measurements.get(measurement)
@@ -82,13 +88,29 @@ def columns(runs, ref, measurement, path, ylabel, title, t_max=None):
     fig, axes = plt.subplots(nrow, ncol, figsize=(4.8 * ncol, 3.4 * nrow), squeeze=False)
     for i, name in enumerate(names):
         ax = axes[i // ncol, i % ncol]
-        for run in runs:
+        lo, hi, clipped = np.inf, -np.inf, False
+        for c, run in enumerate(runs):
             s = run.measurements.get(measurement)
-            if s is not None and name in s.columns:
-                ax.plot(s.time, s[name], **_style(run, ref))
+            if s is None or name not in s.columns:
+                continue
+            style = {**_style(run, ref), "color": f"C{c % 10}"}
+            if filter_hz is None:
+                ax.plot(s.time, s[name], **style)
+                continue
+            ax.plot(s.time, s[name], color=style["color"], lw=0.5, alpha=0.35)
+            tf, yf = filters.lowpass(s.time, s[name], filter_hz)
+            ax.plot(tf, yf, **style)
+            lo, hi = min(lo, np.min(yf)), max(hi, np.max(yf))
+            raw = s[name][np.isfinite(s[name])]
+            clipped = clipped or (raw.size > 0 and (raw.min() < lo or raw.max() > hi))
         unit = next(r.measurements[measurement].units[name] for r in runs
                     if measurement in r.measurements and name in r.measurements[measurement].columns)
-        ax.set_title(f"{title} {name}")
+        ax.set_title(f"{title} {name}" + (f", {filter_hz:g} Hz low-pass over raw" if filter_hz else ""), fontsize=9)
+        if filter_hz is not None and np.isfinite(hi) and hi > lo:
+            span = hi - lo
+            ax.set_ylim(lo - 0.15 * span, hi + 0.3 * span)
+            if clipped:
+                ax.text(0.99, 0.97, "raw clipped", transform=ax.transAxes, ha="right", va="top", fontsize=7)
         ax.set_xlabel("t [s]")
         ax.set_ylabel(f"{ylabel} [{unit}]")
         if t_max:
@@ -99,6 +121,38 @@ def columns(runs, ref, measurement, path, ylabel, title, t_max=None):
     for j in range(len(names), nrow * ncol):
         axes[j // ncol, j % ncol].axis("off")
     return _save(fig, path)
+
+
+def spectrum(runs, ref, filter_hz, path):
+    """Amplitude spectrum (log-log) of one sensor per run over the whole record, cut-off drawn.
+
+    The sensor: P1 (else the first pressure sensor; force Fx when there is none). Returns
+    (path, "what was drawn") or (None, None) when no run has it.
+    """
+    for measurement, prefer in (("pressure", "P1"), ("force", "Fx")):
+        names = [n for r in runs if measurement in r.measurements for n in r.measurements[measurement].columns]
+        if names:
+            name = prefer if prefer in names else names[0]
+            break
+    else:
+        return None, None
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    unit = None
+    for c, run in enumerate(runs):
+        s = run.measurements.get(measurement)
+        if s is None or name not in s.columns:
+            continue
+        unit = s.units[name]
+        f, a = filters.amplitude_spectrum(s.time, s[name])
+        keep = a > 0
+        ax.loglog(f[keep], a[keep], **{**_style(run, ref), "lw": 0.9 if run is not ref else 1.6, "color": f"C{c % 10}"})
+    ax.axvline(filter_hz, color="k", ls="--", lw=1, label=f"filter cut-off {filter_hz:g} Hz")
+    ax.set_xlabel("f [Hz]")
+    ax.set_ylabel(f"amplitude [{unit}]")
+    ax.set_title(f"{measurement} {name}: amplitude spectrum, whole record (uniformly resampled, Hann window)", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    return _save(fig, path), f"{measurement} {name}"
 
 
 def pareto_front(points):
@@ -113,16 +167,20 @@ def pareto_front(points):
 
 
 def speed_vs_error(entries, path):
-    """Wall time [s] (log) vs front error [m], one marker per run, Pareto front per error measure.
+    """Wall time [s] (log) vs front error [m] and vs the mean |filtered peak error| of the pressure
+    sensors, one marker per run, Pareto front per error measure.
 
-    entries: metrics.json run entries. Runs without a value for an error are left out of that panel.
+    entries: metrics.json run entries. Runs without a value for an error are left out of that panel;
+    the reference is left out of the panels against itself.
     """
-    panels = [("front_rms_error_lab_m", "front RMS error vs Martin & Moyce [m]"),
-              ("front_rms_error_vof_m", "front RMS error vs finest VOF [m]")]
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.6))
-    for ax, (key, ylabel) in zip(axes, panels):
-        pts = [(e["wall_s"], e[key], e) for e in entries
-               if e.get("wall_s") and e.get(key) is not None and not (key.endswith("vof_m") and e["label"] == e["reference"])]
+    panels = [("front_rms_error_lab_m", "front RMS error vs Martin & Moyce [m]", 1.0),
+              ("front_rms_error_vof_m", "front RMS error vs finest VOF [m]", 1.0),
+              ("pressure_filtered_peak_mean_abs_error_vof",
+               "mean |filtered peak error| P1-P3 vs finest VOF [%]", 100.0)]
+    fig, axes = plt.subplots(1, 3, figsize=(17, 4.6))
+    for ax, (key, ylabel, scale) in zip(axes, panels):
+        pts = [(e["wall_s"], e[key] * scale, e) for e in entries
+               if e.get("wall_s") and e.get(key) is not None and not ("vof" in key and e["label"] == e["reference"])]
         for w, err, e in pts:
             ax.plot(w, err, "o" if e["method"] == "sph" else "s", ms=7, label=e["label"])
             ax.annotate(e["label"], (w, err), fontsize=7, xytext=(4, 4), textcoords="offset points")
@@ -130,9 +188,12 @@ def speed_vs_error(entries, path):
         if idx:
             ax.step([pts[i][0] for i in idx], [pts[i][1] for i in idx], "k:", where="post",
                     label="Pareto front")
+        else:
+            ax.text(0.5, 0.5, "no run with this error", transform=ax.transAxes, ha="center", fontsize=8)
         ax.set_xscale("log")
         ax.set_xlabel("wall time [s] (log)")
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
+        if pts:
+            ax.legend(fontsize=7)
     return _save(fig, path)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The report and campaign commands produce their files (on the stored samples; no solver runs)."""
 import json
+import shutil
 import subprocess
 import sys
 
@@ -23,14 +24,26 @@ def test_report_command_writes_everything(tmp_path):
         for key in ("method", "scene", "resolution", "particles", "cells", "wall_s",
                     "front_rms_error_lab_m", "front_rms_error_vof_m", "sensors"):
             assert key in e
+        for s in list(e["sensors"].values()) + list(e["force"].values()):
+            assert set(s) >= {"peak_time_s", "peak_rel_error_vof", "impulse_rel_error_vof", "filtered_peak_time_s",
+                              "rise_time_s", "raw_to_filtered_ratio", "filtered_peak_rel_error_vof",
+                              "filtered_peak_time_error_vof_s", "window_s", "window_from"}
         for s in e["sensors"].values():
-            assert set(s) >= {"peak_pa", "peak_time_s", "peak_rel_error_vof", "impulse_rel_error_vof"}
-    assert m["runs"][1]["front_rms_error_vof_m"] == 0.0     # the reference against itself
-    for png in ("front", "pressure", "force", "speed_vs_error", "snapshots"):
+            assert {"peak_pa", "filtered_peak_pa", "impulse_pa_s", "filtered_impulse_pa_s"} <= set(s)
+        assert "pressure_filtered_peak_mean_abs_error_vof" in e
+    sph, vof = m["runs"]
+    assert vof["front_rms_error_vof_m"] == 0.0     # the reference against itself
+    for name, s in sph["sensors"].items():         # one impulse window per sensor: the reference's
+        if vof["sensors"][name]["window_s"] and s["window_s"]:
+            assert s["window_s"] == vof["sensors"][name]["window_s"] and s["window_from"] == "VOF level 1"
+    assert m["definitions"]["filter_cutoff_hz"] == 100 and m["definitions"]["filter_order"] == 4
+    assert "dam_break_obstacle_2d_spectrum.png" in m["plots"]
+    for png in ("front", "pressure", "force", "spectrum", "speed_vs_error", "snapshots"):
         assert (out / f"dam_break_obstacle_2d_{png}.png").stat().st_size > 1000
     text = (out / "report.md").read_text()
     assert "VOF fields missing" in text            # the sample case holds t = 0.1 s only
     assert "Reference: **VOF level 1**" in text
+    assert "**Filter** (the default)" in text and "fc = 100 Hz" in text and "filtered peak [Pa]" in text
     # a second time: refused without --overwrite, done with it
     r = subprocess.run([sys.executable, str(COMPARE / "report"), str(DATA / "vof_sample"), "--output", str(out)],
                        capture_output=True, text=True)
@@ -45,25 +58,94 @@ def test_pareto_front():
     assert plots.pareto_front(pts) == [0, 1, 3]
 
 
-def test_campaign_dry_run_and_refusals(tmp_path):
-    r = subprocess.run([sys.executable, str(COMPARE / "campaign"), "--preset", "demo", "--output", str(tmp_path / "c"),
-                        "--dry-run"], capture_output=True, text=True)
-    assert r.returncode == 0
-    lines = r.stdout.strip().splitlines()
-    assert len(lines) == 4 and "particle_spacing=0.006" in lines[0] and "--no-particles" in lines[0]
-    assert "particle_spacing=0.004" in lines[1] and "--no-particles" not in lines[1]
-    assert "--level 1" in lines[2] and "--level 2" in lines[3]
+def test_filter_below_100_hz_is_refused_and_another_is_used(tmp_path):
+    for cmd in (["report", str(DATA / "vof_sample")], ["campaign", "--dry-run"]):
+        r = subprocess.run([sys.executable, str(COMPARE / cmd[0]), *cmd[1:], "--output", str(tmp_path / "o"),
+                            "--filter-hz", "80"], capture_output=True, text=True)
+        assert r.returncode != 0 and "at least 100 Hz" in r.stderr
+        assert not (tmp_path / "o").exists()
+    import report
+    m = report.build([DATA / "vof_sample"], tmp_path / "o", filter_hz=250)
+    assert m["definitions"]["filter_cutoff_hz"] == 250
+    assert "set with --filter-hz" in (tmp_path / "o" / "report.md").read_text()
+
+
+def fake_scenes(tmp_path, scene, variants=("modern",)):
+    scenes = tmp_path / "scenes"
+    scenes.mkdir()
+    for name in (scene,) + tuple(f"{scene}_{v}" for v in variants):
+        (scenes / f"{name}.toml").write_text("")
+    return scenes
+
+
+def test_campaign_presets_list_their_jobs(tmp_path):
+    import campaign
+    scenes = fake_scenes(tmp_path, "dam_break_obstacle_2d")
+    expect = {"demo": ["sph_dx6mm", "sph_dx4mm", "sph_modern_dx6mm", "sph_modern_dx4mm", "vof_L1", "vof_L2"],
+              "full": ["sph_dx8mm", "sph_dx6mm", "sph_dx4mm", "sph_dx2mm", "sph_modern_dx6mm", "sph_modern_dx4mm",
+                       "sph_modern_dx3mm", "sph_modern_dx2mm", "vof_L1", "vof_L2", "vof_L4"],
+              "modern_convergence": ["sph_modern_dx6mm", "sph_modern_dx4mm", "sph_modern_dx3mm", "sph_modern_dx2mm",
+                                     "vof_L1", "vof_L2"]}
+    for preset, names in expect.items():
+        todo = campaign.jobs(preset, "dam_break_obstacle_2d", tmp_path / "c", vof_parallel=2, scenes=scenes)
+        assert [j.name for j in todo] == names
+        for j in todo:
+            cmd = " ".join(j.command)
+            if j.name.startswith("sph"):
+                toml = "dam_break_obstacle_2d_modern.toml" if "modern" in j.name else "dam_break_obstacle_2d.toml"
+                assert str(scenes / toml) in cmd and str(tmp_path / "c" / "runs" / j.name) in cmd
+                finest = j.name in ("sph_dx4mm", "sph_modern_dx4mm") if preset == "demo" else j.name.endswith("dx2mm")
+                assert ("--no-particles" in cmd) != finest   # the finest run of each variant writes particles
+            else:
+                assert f"--level {j.name[-1]}" in cmd and ("--parallel 2" in cmd) == (j.name == "vof_L4")
+    assert "particle_spacing=0.003" in " ".join(todo[2].command)
+
+
+def test_campaign_refuses_a_missing_modern_scene(tmp_path, monkeypatch):
+    import campaign
+    scenes = fake_scenes(tmp_path, "wall_impact_2d", variants=())
+    for preset in ("demo", "full", "modern_convergence"):
+        with pytest.raises(FileNotFoundError, match="wall_impact_2d_modern.toml"):
+            campaign.jobs(preset, "wall_impact_2d", tmp_path / "c", scenes=scenes)
+    monkeypatch.setattr(campaign, "SCENES", scenes)
+    with pytest.raises(FileNotFoundError, match="wall_impact_2d_modern.toml"):
+        campaign.run_campaign("demo", "wall_impact_2d", tmp_path / "c", dry_run=True, echo=lambda line: None)
+    (scenes / "wall_impact_2d_modern.toml").write_text("")
+    lines = []
+    campaign.run_campaign("demo", "wall_impact_2d", tmp_path / "c", dry_run=True, echo=lines.append)
+    assert len(lines) == 6 and "wall_impact_2d_modern.toml" in lines[2] and not (tmp_path / "c").exists()
+    # the command says so too, naming the file
+    r = subprocess.run([sys.executable, str(COMPARE / "campaign"), "--preset", "modern_convergence", "--scene",
+                        "no_such_scene", "--output", str(tmp_path / "d"), "--dry-run"], capture_output=True, text=True)
+    assert r.returncode == 1 and "no_such_scene_modern.toml" in r.stderr and "does not exist" in r.stderr
+
+
+def test_output_refusals(tmp_path):
+    import campaign
     (tmp_path / "full").mkdir()
     (tmp_path / "full" / "x").write_text("x")
-    import campaign
     with pytest.raises(ValueError, match="not empty"):
         campaign.prepare_output(tmp_path / "full", overwrite=False)
     with pytest.raises(ValueError, match="repository"):
         campaign.prepare_output(COMPARE.parent, overwrite=True)
 
 
+def test_a_modern_variant_joins_its_scene(tmp_path):
+    import report
+    modern = tmp_path / "sph_modern_dx4mm"
+    shutil.copytree(DATA / "sph_sample", modern)
+    info = json.loads((modern / "run.json").read_text())
+    info["scene"] = "dam_break_obstacle_2d_modern"   # surge names a run after its scene file
+    (modern / "run.json").write_text(json.dumps(info))
+    m = report.build([DATA / "sph_sample", modern, DATA / "vof_sample"], tmp_path / "o")
+    labels = [e["label"] for e in m["runs"]]
+    assert labels == ["SPH dx = 4 mm", "SPH modern dx = 4 mm", "VOF level 1"]
+    assert {e["scene"] for e in m["runs"]} == {"dam_break_obstacle_2d"} and m["runs"][1]["variant"] == "modern"
+    assert all(e["reference"] == "VOF level 1" for e in m["runs"])
+    assert "| SPH modern dx = 4 mm | P1 |" in (tmp_path / "o" / "report.md").read_text()
+
+
 def test_runs_with_the_same_label_are_told_apart(tmp_path):
-    import shutil
     from results_reader import read_run
     from report import distinct_labels
     a, b = tmp_path / "baseline", tmp_path / "with_delta"
