@@ -14,8 +14,9 @@ import align
 
 # Default cut-off [Hz]: below the acoustic modes of the weakly compressible SPH surge layer, which
 # hold ~93 % of the SPH pressure's fluctuation energy (200-1000 Hz; quarter wave c0 / (4 L) =
-# 300-600 Hz for a 1-2 cm layer at c0 = sqrt(200 g H) = 24 m/s in the default scene, higher in the
-# taller ones), and above the rise of the VOF impacts (10-20 ms on the stored dam-break sample).
+# 300-600 Hz for a 1-2 cm layer at c0 = sqrt(200 g H) = 24 m/s in the default scene), and above
+# the rise of the VOF impacts (P1 10-90 % in ~30 ms on the stored dam-break sample, rows ~22 ms
+# apart; a 2-20 ms linear rise then a 50 ms decay loses 1-3 % of its peak).
 CUTOFF_HZ = 100.0
 # Issue 11: a lower cut-off starts to smooth the impact itself, not only the ringing.
 MIN_CUTOFF_HZ = 100.0
@@ -25,7 +26,7 @@ MAX_STEP_S = 1e-4     # a coarser series (VOF) is interpolated at this step so t
 PAD_PERIODS = 20      # reflect padding per end, in periods 1/fc: the filter's response has died out
 REASON = ("below the acoustic ringing of the weakly compressible SPH fluid (200-1000 Hz; quarter-wave "
           "modes c0/(4 L) = 300-600 Hz of a 1-2 cm surge layer at c0 = 24 m/s in the default scene), "
-          "above the time scale of the VOF impact's rise (10-20 ms)")
+          "above the time scale of the VOF impact's rise (tens of ms on the obstacle; a 100 Hz filter's own rise is 4.4 ms)")
 
 
 def check_cutoff(cutoff_hz):
