@@ -21,6 +21,7 @@ struct Pair {
     Real rho_i, rho_j;
     Real p_i, p_j;
     Real p_rho2_i, p_rho2_j;  // p / rho^2, computed once per particle rather than per pair
+    bool j_is_ghost;          // j is a mirrored ghost (Type II), not a fluid particle
 };
 
 // Rates of one fluid particle, summed over its neighbours.

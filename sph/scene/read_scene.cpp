@@ -28,6 +28,8 @@ void read_geometry(TableReader& top, Scene& s) {
         b.lo = f.point("min", d, "m");
         b.hi = f.point("max", d, "m");
         b.needs_spacing = f.optional_number("needs_spacing", "m");
+        b.fill = f.word_or("fill", {"whole_spacings", "exact"}, "whole_spacings") == "exact" ? FluidFill::exact
+                                                                                            : FluidFill::whole_spacings;
         f.finish();
         s.fluid.push_back(b);
     }
@@ -93,14 +95,27 @@ void read_physics(TableReader& top, Scene& s) {
     if (auto x = top.table("xsph")) {
         ph.xsph_epsilon = x->number_or("epsilon", "-", 0.5);
         require(*ph.xsph_epsilon >= 0 && *ph.xsph_epsilon <= 1, *x, "epsilon", "expected 0 <= epsilon <= 1");
+        ph.xsph_fluid_only = x->word_or("neighbours", {"all", "fluid"}, "all") == "fluid";
         if (*ph.xsph_epsilon == 0) ph.xsph_epsilon.reset();  // 0: off, and computed not at all
         x->finish();
     }
     if (auto dd = top.table("density_diffusion")) {
-        dd->word_or("model", {"molteni_colagrossi_2009"}, "molteni_colagrossi_2009");
+        ph.density_diffusion =
+            dd->word_or("model", {"molteni_colagrossi_2009", "fourtakas_2019"}, "molteni_colagrossi_2009") == "fourtakas_2019"
+                ? DensityDiffusionKind::fourtakas_2019
+                : DensityDiffusionKind::molteni_colagrossi_2009;
         ph.density_diffusion_delta = dd->number_or("delta", "-", 0.1);
         require(*ph.density_diffusion_delta > 0 && *ph.density_diffusion_delta <= 1, *dd, "delta", "expected 0 < delta <= 1");
         dd->finish();
+    }
+    if (auto r = top.table("density_reinitialisation")) {
+        r->word_or("model", {"shepard"}, "shepard");
+        DensityReinitialisation dr;
+        dr.every = r->integer_or("every", dr.every);
+        dr.hydrostatic_correction = r->boolean_or("hydrostatic_correction", dr.hydrostatic_correction);
+        require(dr.every >= 1, *r, "every", "expected a number of steps >= 1");
+        ph.density_reinitialisation = dr;
+        r->finish();
     }
     if (auto w = top.table("walls")) {
         if (auto lj = w->table("lennard_jones")) {

@@ -15,8 +15,11 @@ namespace surge {
 
 using Point = std::array<double, 3>;  // the first `dimensions` entries are used
 
+enum class FluidFill { whole_spacings, exact };
+
 struct FluidBlock {
     Point lo{}, hi{};                          // [m]
+    FluidFill fill = FluidFill::whole_spacings;  // exact: n = round(L/dx) per axis at spacing L/n
     std::optional<double> needs_spacing;       // [m] left out when particle_spacing is coarser
 };
 
@@ -28,6 +31,12 @@ struct Obstacle {
 enum class KernelKind { cubic_spline, wendland_c2 };
 enum class ViscosityKind { none, lo_shao_2002 };
 enum class GhostKind { none, mirrored_velocity, opposite_velocity };
+enum class DensityDiffusionKind { none, molteni_colagrossi_2009, fourtakas_2019 };
+
+struct DensityReinitialisation {
+    int every = 30;                     // steps between Shepard filters [-]
+    bool hydrostatic_correction = true; // neighbours referred to i's height (Fourtakas et al. 2019)
+};
 
 struct ArtificialViscosityParams {
     double alpha = 0.0;  // [-]
@@ -44,7 +53,10 @@ struct PhysicsChoice {
     ViscosityKind viscosity = ViscosityKind::none;
     std::optional<ArtificialViscosityParams> artificial_viscosity;
     std::optional<double> xsph_epsilon;             // [-]
-    std::optional<double> density_diffusion_delta;  // [-] Molteni & Colagrossi 2009
+    bool xsph_fluid_only = false;                   // XSPH over fluid neighbours only (no ghosts)
+    DensityDiffusionKind density_diffusion = DensityDiffusionKind::none;
+    std::optional<double> density_diffusion_delta;  // [-]
+    std::optional<DensityReinitialisation> density_reinitialisation;
     bool repulsive_wall = false;                    // Type I particles
     std::optional<double> wall_r0;                  // [m]; default dx
     std::optional<double> wall_strength;            // D [m^2/s^2]; default 5 g H

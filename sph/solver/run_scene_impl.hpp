@@ -8,6 +8,7 @@
 
 #include "interactions/artificial_viscosity.hpp"
 #include "interactions/density_diffusion.hpp"
+#include "interactions/density_diffusion_fourtakas.hpp"
 #include "interactions/laminar_viscosity.hpp"
 #include "interactions/xsph.hpp"
 #include "kernels/cubic_spline.hpp"
@@ -26,7 +27,7 @@ using KernelChoice = std::variant<CubicSpline<Dim>, WendlandC2<Dim>>;
 using ViscosityChoice = std::variant<Off, LaminarViscosityLoShao2002>;
 using ArtificialViscosityChoice = std::variant<Off, ArtificialViscosityMonaghan1992>;
 using XsphChoice = std::variant<Off, XsphMonaghan1989>;
-using DensityDiffusionChoice = std::variant<Off, DensityDiffusionMolteni2009>;
+using DensityDiffusionChoice = std::variant<Off, DensityDiffusionMolteni2009, DensityDiffusionFourtakas2019>;
 
 template <int Dim>
 RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
@@ -71,9 +72,17 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
     if (ph.artificial_viscosity)
         av = ArtificialViscosityMonaghan1992{ph.artificial_viscosity->alpha, ph.artificial_viscosity->beta, c0, h, eta2};
     XsphChoice xsph = Off{};
-    if (ph.xsph_epsilon) xsph = XsphMonaghan1989{*ph.xsph_epsilon};
+    if (ph.xsph_epsilon) xsph = XsphMonaghan1989{*ph.xsph_epsilon, ph.xsph_fluid_only};
+    // Still water's density difference between heights, for the hydrostatic corrections.
+    const HydrostaticOffset rho_H{g / (c0 * c0 * scene.density), 1.0 / eos.B};
     DensityDiffusionChoice dd = Off{};
-    if (ph.density_diffusion_delta) dd = DensityDiffusionMolteni2009{*ph.density_diffusion_delta, h, c0, eta2};
+    if (ph.density_diffusion == DensityDiffusionKind::molteni_colagrossi_2009)
+        dd = DensityDiffusionMolteni2009{*ph.density_diffusion_delta, h, c0, eta2};
+    if (ph.density_diffusion == DensityDiffusionKind::fourtakas_2019)
+        dd = DensityDiffusionFourtakas2019{*ph.density_diffusion_delta, h, c0, eta2, rho_H};
+    std::optional<ShepardDensityFilter> density_filter;
+    if (const auto& dr = ph.density_reinitialisation)
+        density_filter = ShepardDensityFilter{dr->every, dr->hydrostatic_correction ? rho_H : HydrostaticOffset{0, 1.0 / eos.B}};
 
     if (opts.log) {
         auto& log = *opts.log;
@@ -90,7 +99,7 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
             using P = Physics<Dim, std::decay_t<decltype(k)>, std::decay_t<decltype(v)>, std::decay_t<decltype(a)>,
                               std::decay_t<decltype(x)>, std::decay_t<decltype(d)>>;
             P phys{k, v, a, x, d, eos, lj, gravity};
-            Simulation<P> sim(phys, std::move(init), ghosts, limits, scene.time_stepping.scheme);
+            Simulation<P> sim(phys, std::move(init), ghosts, limits, scene.time_stepping.scheme, density_filter);
             return RunLoop<Simulation<P>>(sim, scene, opts, ctx).run();
         },
         kernel, viscosity, av, xsph, dd);
