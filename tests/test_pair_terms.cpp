@@ -38,6 +38,7 @@ Pair<2> pair_of(const TwoParticles& s, const CubicSpline<2>& k, bool swap) {
     q.p_j = swap ? s.p_i : s.p_j;
     q.p_rho2_i = q.p_i / (q.rho_i * q.rho_i);
     q.p_rho2_j = q.p_j / (q.rho_j * q.rho_j);
+    q.j_is_ghost = false;
     return q;
 }
 
@@ -91,7 +92,7 @@ TEST(PairTerms, ArtificialViscosityConservesMomentum) {
 
 TEST(PairTerms, XsphCorrectionConservesMomentum) {
     const CubicSpline<2> k(0.0065);
-    const XsphMonaghan1989 xsph{0.5};
+    const XsphMonaghan1989 xsph{0.5, false};
     for (const TwoParticles& s : random_pairs(50)) {
         FluidRates<2> on_i, on_j;
         xsph.pair(on_i, pair_of(s, k, false));
@@ -131,7 +132,7 @@ TEST(PairTerms, DensityDiffusionConservesMassAndDiffuses) {
 TEST(PairTerms, PhysicsPairIsTheSumOfItsTerms) {
     const CubicSpline<2> k(0.0065);
     const LaminarViscosityLoShao2002 visc{1e-6, 0.01 * 0.0065 * 0.0065};
-    const XsphMonaghan1989 xsph{0.5};
+    const XsphMonaghan1989 xsph{0.5, false};
     const Tait eos(TaitParams{1000, 24, 7, 0.95, true});
     const DensityDiffusionMolteni2009 dd{0.1, 0.0065, 24.0, 0.01 * 0.0065 * 0.0065};
     using P = Physics<2, CubicSpline<2>, LaminarViscosityLoShao2002, Off, XsphMonaghan1989, DensityDiffusionMolteni2009>;

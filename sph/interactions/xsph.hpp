@@ -4,6 +4,11 @@
 //   dx_i/dt = v_i + epsilon sum_j (m_j / rho_bar_ij) (v_j - v_i) W_ij,   rho_bar_ij = (rho_i + rho_j)/2
 //
 // Particles move with the smoothed velocity; the momentum equation still integrates v.
+//
+// fluid_only (a scene option; the paper sums over every neighbour): the sum runs over fluid
+// neighbours only. A mirrored ghost's velocity is its source's with the normal part reversed, so a
+// ghost pair pulls a particle's drift towards the wall's mirror image: the correction is then not
+// antisymmetric between real particles and the summed drift is not momentum-neutral.
 #pragma once
 
 #include "interactions/pair.hpp"
@@ -11,10 +16,12 @@
 namespace surge {
 
 struct XsphMonaghan1989 {
-    Real epsilon;  // [-]
+    Real epsilon;     // [-]
+    bool fluid_only;  // skip ghost neighbours
 
     template <int Dim>
     SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+        if (fluid_only && q.j_is_ghost) return;
         const Real rho_bar = 0.5 * (q.rho_i + q.rho_j);
         acc.xsph_dv -= epsilon * q.m_j / rho_bar * q.W * q.v_ij;
     }
