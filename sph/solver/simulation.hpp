@@ -19,16 +19,20 @@
 // Symplectic for the acoustic pair (rho, v): oscillations keep their energy for w dt < 2. The
 // velocity-dependent terms (viscosity, XSPH) in a(x^{n+1}, ...) see v^{n+1/2}.
 //
-// p = p(rho) from the equation of state after each density update.
+// p = p(rho) from the equation of state after each density update. An optional density filter
+// (solver/density_reinitialisation.hpp) replaces rho every N steps, after the positions of the step
+// are final and before the rates of the new state are evaluated.
 #pragma once
 
 #include <omp.h>
 
+#include <optional>
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
+#include "solver/density_reinitialisation.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/initial_state.hpp"
 
@@ -40,8 +44,9 @@ public:
     static constexpr int Dim = PhysicsT::dim;
 
     Simulation(const PhysicsT& phys, InitialState<Dim> init, GhostMaker<Dim> ghosts, TimeStepLimits limits,
-               TimeScheme scheme = TimeScheme::predictor_corrector)
-        : scheme_(scheme), phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
+               TimeScheme scheme = TimeScheme::predictor_corrector,
+               std::optional<ShepardDensityFilter> density_filter = std::nullopt)
+        : scheme_(scheme), density_filter_(density_filter), phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           ghost_maker_(std::move(ghosts)), limits_(limits) {
         grid_ = CellGrid<Dim>::covering(init.domain.lo, init.domain.hi, phys_.kernel.support_radius());
         // Wall particles never move: sort them into cell order once.
@@ -117,6 +122,7 @@ private:
         evaluate(half_, rates_half_);
         advance(fluid_, half_, rates_half_, dt, fluid_);
         sort_fluid();
+        if (filter_due()) reinitialise_density();
         fresh_ = false;
     }
 
@@ -128,6 +134,7 @@ private:
         drift(fluid_, half_, rates_half_, dt, fluid_);
         fluid_.v = half_.v;
         sort_fluid();
+        if (filter_due()) reinitialise_density();
         evaluate(fluid_, rates_n_);  // a^{n+1}: the next step's first kick reuses it
         kick(fluid_, rates_n_, 0.5 * dt);
         // Measurements read the sources: give them (and the ghosts) v^{n+1}. The positions have not
@@ -135,6 +142,24 @@ private:
         ghost_maker_.make(fluid_, ghosts_);
         copy_source_fields(fluid_);
         fresh_ = true;
+    }
+
+    // The step being taken is the filter's N-th.
+    bool filter_due() const { return density_filter_ && (steps_ + 1) % density_filter_->every == 0; }
+
+    // rho from the filter, at the current positions (their ghosts and sources built first).
+    void reinitialise_density() {
+        ghost_maker_.make(fluid_, ghosts_);
+        gather_sources(fluid_);
+        const Neighbourhood<Dim> nb{sources_, source_cells_, walls_, wall_cells_};
+        const Index n = fluid_.size();
+        filtered_rho_.resize(n);
+        const ShepardDensityFilter& filter = *density_filter_;
+        const auto& kernel = phys_.kernel;
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) filtered_rho_[i] = filter.density(kernel, particle_ref(fluid_, i), nb);
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) update_density(fluid_, i, filtered_rho_[i]);
     }
 
     // f.v += dt a
@@ -234,6 +259,7 @@ private:
     }
 
     TimeScheme scheme_;
+    std::optional<ShepardDensityFilter> density_filter_;
     PhysicsT phys_;
     FluidParticles<Dim> fluid_;
     FluidParticles<Dim> half_;
@@ -251,6 +277,7 @@ private:
     std::vector<Vec<Dim>> all_x_;
     std::vector<FluidRates<Dim>> rates_n_;
     std::vector<FluidRates<Dim>> rates_half_;
+    std::vector<Real> filtered_rho_;
     Real time_ = 0;
     long steps_ = 0;
     bool fresh_ = false;
