@@ -176,10 +176,27 @@ void apply_override(toml::table& doc, const std::string& assignment) {
             return;
         }
         if (!t->contains(part)) t->insert(part, toml::table{});
+        start = dot + 1;
+        if (toml::array* list = t->get(part)->as_array()) {
+            // An array of tables ([[fluid]]) is addressed by index: fluid.0.fill=exact.
+            const auto next_dot = key.find('.', start);
+            const std::string index = key.substr(start, next_dot == std::string::npos ? std::string::npos : next_dot - start);
+            std::size_t k = 0, used = 0;
+            try {
+                k = std::stoul(index, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used == 0 || used != index.size() || k >= list->size() || !list->get(k)->as_table() || next_dot == std::string::npos)
+                throw InputError("command line --set " + key + ": '" + part + "' is a list of " + std::to_string(list->size()) +
+                                 " tables; expected " + part + ".N.key with N from 0 to " + std::to_string(list->size()) + " - 1");
+            t = list->get(k)->as_table();
+            start = next_dot + 1;
+            continue;
+        }
         toml::table* next = t->get(part)->as_table();
         if (!next) throw InputError("command line --set " + key + ": '" + part + "' is not a table in the scene");
         t = next;
-        start = dot + 1;
     }
 }
 

@@ -21,31 +21,47 @@ void fill_block(const Scene& s, const FluidBlock& b, const Tait& eos, InitialSta
     const double dx = s.particle_spacing;
     const int up = Dim - 1;
     std::array<int, Dim> n;
+    std::array<double, Dim> d;  // spacing used per axis [m]
     long total = 1;
     for (int a = 0; a < Dim; ++a) {
-        // Whole spacings that fit: rounding up could push particles into a wall, an obstacle or
-        // another block, so the lattice never exceeds the declared block.
-        n[a] = std::max(1, static_cast<int>(std::floor((b.hi[a] - b.lo[a]) / dx + 1e-9)));
+        const double L = b.hi[a] - b.lo[a];
+        if (b.fill == FluidFill::exact) {
+            // n = round(L/dx) at spacing L/n: the block holds exactly its declared volume, so arrival
+            // times and loads against a laboratory record do not depend on how dx divides the column.
+            n[a] = std::max(1, static_cast<int>(std::lround(L / dx)));
+            d[a] = L / n[a];
+        } else {
+            // Whole spacings that fit: rounding up could push particles into a wall, an obstacle or
+            // another block, so the lattice never exceeds the declared block.
+            n[a] = std::max(1, static_cast<int>(std::floor(L / dx + 1e-9)));
+            d[a] = dx;
+        }
         total *= n[a];
     }
-    const double volume = std::pow(dx, Dim);
-    // Particles sit at cell centres of a lattice of spacing dx starting at the block's lower corner, so
-    // the first layer is dx/2 from a wall and the block's volume is n * dx per axis.
+    double volume = 1;
+    for (int a = 0; a < Dim; ++a) volume *= d[a];
+    // Particles sit at cell centres of a lattice starting at the block's lower corner, so the first
+    // layer is half a spacing from a wall and the block's volume is n * d per axis.
     for (long flat = 0; flat < total; ++flat) {
         long rest = flat;
         Vec<Dim> x;
         for (int a = 0; a < Dim; ++a) {
-            x[a] = b.lo[a] + (static_cast<double>(rest % n[a]) + 0.5) * dx;
+            x[a] = b.lo[a] + (static_cast<double>(rest % n[a]) + 0.5) * d[a];
             rest /= n[a];
         }
-        const double depth = b.lo[up] + n[up] * dx - x[up];
+        const double depth = b.lo[up] + n[up] * d[up] - x[up];
         const double rho = eos.hydrostatic_density(depth, s.gravity);
         st.fluid.push_back(x, rho, rho * volume);
     }
     std::ostringstream note;
     note << "fluid block " << fmt_size<Dim>(n) << " particles";
+    if (b.fill == FluidFill::exact) {
+        note << ", filled exactly: spacing";
+        for (int a = 0; a < Dim; ++a) note << (a ? " x " : " ") << d[a];
+        note << " m (particle_spacing " << dx << " m)";
+    }
     for (int a = 0; a < Dim; ++a) {
-        const double actual = n[a] * dx, asked = b.hi[a] - b.lo[a];
+        const double actual = n[a] * d[a], asked = b.hi[a] - b.lo[a];
         if (std::abs(actual - asked) > 1e-9)
             note << "; " << "xyz"[a] << " extent " << actual << " m (asked " << asked << " m: whole spacings that fit)";
     }
