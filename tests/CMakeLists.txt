@@ -14,6 +14,7 @@ add_executable(surge_tests
   test_measurements.cpp
   test_guard_rails.cpp
   test_stability.cpp
+  test_modern_options.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_include_directories(surge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
