@@ -27,6 +27,9 @@ MODELS = {
     "delta-SPH 0.1": ["density_diffusion.delta=0.1"],
     "no tension": ["equation_of_state.negative_pressure=zero"],
     "no XSPH": ["xsph.epsilon=0"],
+    # the choices of scenes/*_modern.toml (issue 11), on each hard case's own geometry
+    "modern": ["density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01",
+               "xsph.neighbours=fluid"],
 }
 ALL_MODELS = list(MODELS)
 
@@ -102,13 +105,13 @@ CASES = [
     Case("still water 2D, 20 s", "stability/still_water_2d.toml",
          criteria=still_water(depth=0.2, sensor_depth=0.15)),
     Case("still water 3D, 20 s, dx = 25 mm", "stability/still_water_3d.toml", ["particle_spacing=0.025"],
-         models=["baseline", "artificial viscosity 0.01"],
+         models=["baseline", "artificial viscosity 0.01", "modern"],
          criteria=still_water(depth=0.2, sensor_depth=0.14)),
     Case("tall narrow column h/w = 4", "stability/tall_narrow_column_2d.toml"),
     Case("dam break, 10 across (dx = 14.6 mm)", "scenes/dam_break_obstacle_2d.toml",
          ["particle_spacing=0.01461"], models=["baseline"]),
     Case("dam break, 100 across (dx = 1.46 mm)", "scenes/dam_break_obstacle_2d.toml",
-         ["particle_spacing=0.001461"], models=["baseline", "no XSPH"]),
+         ["particle_spacing=0.001461"], models=["baseline", "no XSPH", "modern"]),
     Case("dam break inviscid (nu = 0, no AV)", "scenes/dam_break_obstacle_2d.toml",
          ["water.kinematic_viscosity=0"], models=["baseline", "predictor-corrector", "delta-SPH 0.1"]),
     Case("wall impact, 5 s, closed tank", "scenes/wall_impact_2d.toml",
