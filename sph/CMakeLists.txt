@@ -2,6 +2,7 @@
 configure_file(core/surge_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/surge_version.hpp)
 
 add_library(surge_sph
+  boundaries/dummy_particles.cpp
   boundaries/wall_geometry.cpp
   io/csv_series.cpp
   io/output_folder.cpp

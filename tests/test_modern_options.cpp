@@ -4,7 +4,9 @@
 //   - Fourtakas et al. 2019 density diffusion vanishes for water at rest and skips ghosts;
 //   - still water keeps its hydrostatic wall pressure within 1 % under it and under the Shepard filter;
 //   - XSPH over fluid neighbours only is momentum-neutral next to a wall;
-//   - an exactly filled block holds its declared volume.
+//   - an exactly filled block holds its declared volume;
+//   - Adami et al. 2012 wall dummies fill the support behind closed faces and carry still water's
+//     pressure, so a sensor on the face reads hydrostatics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "boundaries/dummy_particles.hpp"
+#include "boundaries/wall_pressure_adami.hpp"
 #include "eos/hydrostatic_offset.hpp"
 #include "eos/tait.hpp"
 #include "interactions/density_diffusion.hpp"
@@ -43,7 +47,7 @@ Pair<2> pair_at(const CubicSpline<2>& k, const Vec<2>& r_ij, double rho_i, doubl
     q.rho_i = rho_i;
     q.rho_j = rho_j;
     q.p_i = eos.pressure(rho_i);
-    q.j_is_ghost = ghost;
+    q.j_is_boundary = ghost;
     return q;
 }
 
@@ -209,6 +213,85 @@ TEST(InitialState, ExactFillHoldsTheDeclaredVolume) {
     EXPECT_NEAR(m_exact, declared, 0.01 * declared);
     EXPECT_GT(m_exact, declared);
     EXPECT_LT(m_whole, 0.985 * declared) << "the control: whole spacings lose a column of particles";
+}
+
+// A 0.4 x 0.3 m open tank at dx = 1 cm with a 4 x 10 cm obstacle on its floor, support 2.6 cm: fluid
+// half a cell in front of a face reaches 2.1 cm behind it, so two layers (centres 0.5 and 1.5 cm)
+// behind the side walls (to the tank's top) and the floor (corners included), none above the open
+// top; the obstacle, 4 cm wide, is filled from both side faces and the top.
+TEST(WallDummies, FillTheSupportBehindClosedFacesOnly) {
+    std::vector<SolidBody<2>> bodies(2);
+    bodies[0] = {"tank", {Vec<2>(0, 0), Vec<2>(0.4, 0.3)}, true, {true, true, true, false}};
+    bodies[1] = {"block", {Vec<2>(0.2, 0), Vec<2>(0.24, 0.1)}, false, {true, true, false, true}};
+    const WallParticles<2> d = make_dummy_particles(bodies, 0.01, 0.026);
+    int tank = 0, block = 0;
+    for (std::size_t k = 0; k < d.x.size(); ++k) {
+        const Vec<2>& x = d.x[k];
+        if (d.body[k] == 0) {
+            ++tank;
+            EXPECT_FALSE(x[0] > 0 && x[0] < 0.4 && x[1] > 0) << "a tank dummy inside the tank at " << x.transpose();
+            EXPECT_LT(x[1], 0.3) << "a dummy above the open top";
+            EXPECT_GT(x[0], -0.02);
+            EXPECT_GT(x[1], -0.02);
+        } else {
+            ++block;
+            EXPECT_TRUE(bodies[1].box.contains(x));
+        }
+    }
+    EXPECT_EQ(tank, 2 * 2 * 30 + 2 * (40 + 2 * 2));
+    EXPECT_EQ(block, 4 * 10);
+}
+
+// Fluid at rest with p = rho0 g (H - z) above a floor: the dummies below it get the pressure continued
+// hydrostatically to their own depth (the (g . r) term), not the fluid's mean.
+TEST(WallDummies, ExtrapolateStillWatersPressure) {
+    const CubicSpline<2> k(1.3 * dx);
+    const WallPressureAdami2012<2> adami{Vec<2>(0, -g)};
+    const double H = 0.1;
+    for (double z_w : {-0.5 * dx, -1.5 * dx}) {
+        WallPressureAdami2012<2>::Sums sums;
+        const Vec<2> x_w(0.05, z_w);
+        for (int a = 0; a < 25; ++a)
+            for (int b = 0; b < 25; ++b) {
+                const Vec<2> x_f((a + 0.5) * dx, (b + 0.5) * dx);
+                const double r = (x_w - x_f).norm();
+                if (r >= 2 * k.h) continue;
+                const double p_f = rho0 * g * (H - x_f[1]);
+                adami.add(sums, k.W(r), p_f, eos.density(p_f), x_w - x_f);
+            }
+        const double expected = rho0 * g * (H - z_w);
+        EXPECT_NEAR(adami.pressure(sums), expected, 0.002 * expected) << "dummy at z = " << z_w;
+    }
+}
+
+// Still water on Adami walls, read on the faces (tests/scenes/still_water_adami_2d.toml) with the
+// modern preset's choices: the floor within the 1 % (measured -0.2 %); the side-wall face,
+// which rings with the tank's sloshing, is recorded (measured +1.1 % over 1.5-3 s).
+TEST(StillWater, AdamiWallsCarryTheHydrostaticPressureOnTheFace) {
+    const Scene s = read_scene(test::source("tests/scenes/still_water_adami_2d.toml"),
+                               {"output_interval=0.5", "density_diffusion.model=fourtakas_2019",
+                                "artificial_viscosity.alpha=0.01", "xsph.neighbours=fluid"});
+    RunOptions opts;
+    opts.output = test::fresh_output("modern_still_adami");
+    opts.write_particles = false;
+    run_scene(s, opts);
+    const auto p = test::read_csv(opts.output / "measurements" / "pressure.csv");
+    const auto& t = p.column("time [s]");
+    auto mean_error = [&](const std::string& column, double depth) {
+        const auto& P = p.column(column);
+        double sum = 0;
+        int n = 0;
+        for (std::size_t k = 0; k < t.size(); ++k)
+            if (t[k] >= 1.5) sum += P[k], ++n;
+        return (sum / n - rho0 * g * depth) / (rho0 * g * depth);
+    };
+    const double floor = mean_error("P_floor [Pa]", 0.2), wall = mean_error("P_wall [Pa]", 0.15);
+    RecordProperty("floor_pressure_error_adami", std::to_string(floor));
+    RecordProperty("wall_pressure_error_adami", std::to_string(wall));
+    EXPECT_LT(std::abs(floor), 0.01);
+    const auto d = test::read_csv(opts.output / "measurements" / "diagnostics.csv");
+    for (double m : d.column("mass [kg]")) EXPECT_EQ(m, d.column("mass [kg]").front());
+    EXPECT_LT(d.column("max_speed [m/s]").back(), 0.01 * std::sqrt(g * 0.2)) << "still water should come to rest";
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ Pair<2> pair_of(const TwoParticles& s, const CubicSpline<2>& k, bool swap) {
     q.p_j = swap ? s.p_i : s.p_j;
     q.p_rho2_i = q.p_i / (q.rho_i * q.rho_i);
     q.p_rho2_j = q.p_j / (q.rho_j * q.rho_j);
-    q.j_is_ghost = false;
+    q.j_is_boundary = false;
     return q;
 }
 

@@ -126,6 +126,12 @@ TEST(SceneErrors, SpacingTooCoarseForAnObstacle) {
     EXPECT_NO_THROW(read_scene(write_scene("coarse_ok", valid), {"particle_spacing=0.05"}));
 }
 
+TEST(SceneErrors, AdamiWallsReplaceTheOtherWallModels) {
+    const std::string m = error_of("adami_and_ghosts", std::string(valid) + "[walls.adami_2012]\n");
+    EXPECT_NE(m.find("walls.adami_2012"), std::string::npos) << m;
+    EXPECT_NE(m.find("replaces the mirrored ghosts"), std::string::npos) << m;
+}
+
 TEST(SceneErrors, NoWallModel) {
     const std::string m = error_of("nowalls", replace(valid, "[walls.ghosts]\n", ""));
     EXPECT_NE(m.find("no wall model"), std::string::npos) << m;
@@ -139,6 +145,10 @@ TEST(SceneErrors, OutOfRangeValue) {
 TEST(SceneErrors, CommandLineOverrides) {
     EXPECT_NE(error_of("set1", valid, {"particle_spacing"}).find("expected key=value"), std::string::npos);
     EXPECT_NE(error_of("set2", valid, {"tank.size.x=1"}).find("'size' is not a table"), std::string::npos);
+    // An array of tables is reached by index; a bad index says which exist.
+    EXPECT_NE(error_of("set2b", valid, {"fluid.3.fill=exact"}).find("'fluid' is a list of 1 tables; expected fluid.N.key with N from 0 to 1 - 1"),
+              std::string::npos);
+    EXPECT_NE(error_of("set2c", valid, {"fluid.0.fill=exactly"}).find("key 'fluid[0].fill': expected one of"), std::string::npos);
     const std::string m = error_of("set3", valid, {"end_time=soon"});
     EXPECT_NE(m.find("command line --set: key 'end_time': expected a number [s], got text"), std::string::npos) << m;
     const Scene s = read_scene(write_scene("set4", valid), {"particle_spacing=0.005", "kernel.type=wendland_c2"});

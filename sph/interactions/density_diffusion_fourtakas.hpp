@@ -30,7 +30,7 @@ struct DensityDiffusionFourtakas2019 {
 
     template <int Dim>
     SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        if (q.j_is_ghost) return;
+        if (q.j_is_boundary) return;
         const Real rho_T = q.rho_j - q.rho_i - rho_H(q.r_ij[Dim - 1], q.rho_i, q.p_i);
         // (x_j - x_i) . grad_i W = -r_ij . grad_W >= 0, so the term moves rho_i towards rho_j - rho^H_ji.
         const Real psi_dot_grad = 2.0 * rho_T * (-q.r_ij.dot(q.grad_W)) / (q.r2 + eta2);

@@ -21,7 +21,7 @@ struct Pair {
     Real rho_i, rho_j;
     Real p_i, p_j;
     Real p_rho2_i, p_rho2_j;  // p / rho^2, computed once per particle rather than per pair
-    bool j_is_ghost;          // j is a mirrored ghost (Type II), not a fluid particle
+    bool j_is_boundary;       // j is not fluid: a mirrored ghost (Type II) or a wall dummy particle
 };
 
 // Rates of one fluid particle, summed over its neighbours.

@@ -21,7 +21,7 @@ struct XsphMonaghan1989 {
 
     template <int Dim>
     SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        if (fluid_only && q.j_is_ghost) return;
+        if (fluid_only && q.j_is_boundary) return;
         const Real rho_bar = 0.5 * (q.rho_i + q.rho_j);
         acc.xsph_dv -= epsilon * q.m_j / rho_bar * q.W * q.v_ij;
     }

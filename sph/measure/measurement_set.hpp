@@ -35,7 +35,9 @@ public:
         if (!spec.pressure.empty()) {
             std::vector<std::string> cols;
             for (const PressureSensorSpec& p : spec.pressure) {
-                pressure_.push_back(PressureSensor<Dim>::at(p, h, scene.density, scene.gravity));
+                // Walls that carry the pressure (Adami dummies) are read on the face itself.
+                const double offset = sim.dummies().x.empty() ? h : 0.0;
+                pressure_.push_back(PressureSensor<Dim>::at(p, offset, scene.density, scene.gravity));
                 cols.push_back(p.name + " [Pa]");
             }
             add(folder, "pressure", cols);
@@ -97,7 +99,8 @@ public:
         if (front_) series_[k++].row(t, {surge_front(f, cells, *front_)});
         if (!pressure_.empty()) {
             row_.clear();
-            for (const auto& p : pressure_) row_.push_back(p.read(kernel, f, cells));
+            for (const auto& p : pressure_)
+                row_.push_back(p.on_face ? p.read_on_face(kernel, sim.sources(), sim.source_cells()) : p.read(kernel, f, cells));
             series_[k++].row(t, row_);
         }
         if (!forces_.empty()) {

@@ -3,6 +3,11 @@
 //
 //   p_sensor = <p>(x_w + d n) + rho0 g d n_z,   d = h,   when the point is wet (S >= 0.5), else 0 (air)
 //
+// With walls that carry the fluid pressure (Adami et al. 2012 dummies) the sensor sits on the face
+// itself, d = 0: p_sensor = sum_j V_j p_j W / sum_j V_j W over fluid and dummies, the dummies standing
+// in for the half of the support that lies in the solid; wet when the fluid's own kernel sum is at
+// least half the interior threshold (half the support is solid).
+//
 // Why d = h: on the wall itself half the kernel lies in the solid and the fluid sum is biased; a point
 // one smoothing length off sees mostly fluid while staying inside the impact's pressure peak (probe
 // placement as discussed for DualSPHysics' MeasureTool). The hydrostatic term refers the reading back to
@@ -18,9 +23,11 @@ template <int Dim>
 struct PressureSensor {
     Vec<Dim> x_s;           // x_w + d n [m]
     double hydrostatic;     // rho0 g d n_z [Pa]
+    bool on_face = false;   // d = 0, read over fluid and wall dummies
 
     static PressureSensor at(const PressureSensorSpec& spec, double offset, double rho0, double g) {
         PressureSensor s;
+        s.on_face = offset == 0.0;
         for (int a = 0; a < Dim; ++a) s.x_s[a] = spec.point[a] + offset * spec.normal[a];
         s.hydrostatic = rho0 * g * offset * spec.normal[Dim - 1];
         return s;
@@ -30,6 +37,22 @@ struct PressureSensor {
     double read(const Kernel& kernel, const FluidParticles<Dim>& f, const CellList<Dim>& cells) const {
         const PointSample<Dim> s = sample_point(kernel, f, cells, x_s);
         return s.wet() ? s.pressure + hydrostatic : 0.0;
+    }
+
+    // On the face, from a source block of fluid (body < 0) and dummies (no ghosts in such a run).
+    template <class Kernel>
+    double read_on_face(const Kernel& kernel, const SourceBlock<Dim>& src, const CellList<Dim>& cells) const {
+        const double reach2 = kernel.support_radius() * kernel.support_radius();
+        double S_fluid = 0, S = 0, sum_p = 0;
+        cells.for_each_candidate(x_s, [&](Index j) {
+            const double r2 = (x_s - src.x[j]).squaredNorm();
+            if (r2 >= reach2) return;
+            const double VW = src.m[j] / src.rho[j] * kernel.W(std::sqrt(r2));
+            if (src.body[j] < 0) S_fluid += VW;
+            S += VW;
+            sum_p += VW * src.p[j];
+        });
+        return S_fluid >= 0.5 * wet_threshold && S > 0 ? sum_p / S : 0.0;
     }
 };
 

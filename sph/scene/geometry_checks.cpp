@@ -38,9 +38,9 @@ void check_geometry(const TableReader& top, const Scene& s) {
             top.fail("tank", m.str());
         }
 
-    if (!s.physics.repulsive_wall && s.physics.ghosts == GhostKind::none)
+    if (!s.physics.repulsive_wall && s.physics.ghosts == GhostKind::none && !s.physics.pressure_walls)
         top.fail("walls", "no wall model: the fluid would fall through the tank; expected [walls.lennard_jones] "
-                          "and/or [walls.ghosts]");
+                          "and/or [walls.ghosts], or [walls.adami_2012]");
 
     int used_blocks = 0;
     for (std::size_t k = 0; k < s.fluid.size(); ++k) {

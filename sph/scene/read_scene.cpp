@@ -126,6 +126,13 @@ void read_physics(TableReader& top, Scene& s) {
             require(!ph.wall_strength || *ph.wall_strength > 0, *lj, "strength", "expected > 0 [m^2/s^2]");
             lj->finish();
         }
+        if (auto a = w->table("adami_2012")) {
+            ph.pressure_walls = true;
+            a->finish();
+            if (w->has("ghosts"))
+                w->fail("adami_2012", "the generalised wall of Adami et al. 2012 replaces the mirrored ghosts; "
+                                      "expected [walls.adami_2012] or [walls.ghosts], not both");
+        }
         if (auto g = w->table("ghosts")) {
             ph.ghosts = g->word_or("velocity", {"mirrored", "opposite"}, "mirrored") == "opposite"
                             ? GhostKind::opposite_velocity

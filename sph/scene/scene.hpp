@@ -61,6 +61,7 @@ struct PhysicsChoice {
     std::optional<double> wall_r0;                  // [m]; default dx
     std::optional<double> wall_strength;            // D [m^2/s^2]; default 5 g H
     GhostKind ghosts = GhostKind::none;             // Type II particles
+    bool pressure_walls = false;                    // Adami et al. 2012 wall dummies
 };
 
 struct TimeStepping {

@@ -177,7 +177,7 @@ void apply_override(toml::table& doc, const std::string& assignment) {
         }
         if (!t->contains(part)) t->insert(part, toml::table{});
         start = dot + 1;
-        if (toml::array* list = t->get(part)->as_array()) {
+        if (toml::array* list = t->get(part)->as_array(); list && list->is_array_of_tables()) {
             // An array of tables ([[fluid]]) is addressed by index: fluid.0.fill=exact.
             const auto next_dot = key.find('.', start);
             const std::string index = key.substr(start, next_dot == std::string::npos ? std::string::npos : next_dot - start);
@@ -187,7 +187,7 @@ void apply_override(toml::table& doc, const std::string& assignment) {
             } catch (const std::exception&) {
                 used = 0;
             }
-            if (used == 0 || used != index.size() || k >= list->size() || !list->get(k)->as_table() || next_dot == std::string::npos)
+            if (used == 0 || used != index.size() || k >= list->size() || next_dot == std::string::npos)
                 throw InputError("command line --set " + key + ": '" + part + "' is a list of " + std::to_string(list->size()) +
                                  " tables; expected " + part + ".N.key with N from 0 to " + std::to_string(list->size()) + " - 1");
             t = list->get(k)->as_table();

@@ -42,7 +42,7 @@ SURGE_HD Pair<Dim> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, co
     q.p_j = s.p[j];
     q.p_rho2_i = i.p_rho2;
     q.p_rho2_j = s.p_rho2[j];
-    q.j_is_ghost = s.body[j] >= 0;
+    q.j_is_boundary = s.body[j] >= 0;
     return q;
 }
 

@@ -3,6 +3,8 @@
 #include "solver/initial_state.hpp"
 
 #include <cmath>
+
+#include "boundaries/dummy_particles.hpp"
 #include <sstream>
 
 namespace surge {
@@ -107,6 +109,11 @@ InitialState<Dim> build_initial_state(const Scene& s, const Tait& eos) {
         st.bodies.push_back(body);
     }
     if (s.physics.repulsive_wall) st.walls = make_wall_particles(st.bodies, dx);
+    if (s.physics.pressure_walls) {
+        // Layers as deep as the kernel support 2h reaches behind each face.
+        st.dummies = make_dummy_particles(st.bodies, dx, 2.0 * s.physics.smoothing_length_ratio * dx);
+        st.dummy_volume = std::pow(dx, Dim);
+    }
 
     // The grid covers the tank, the ghosts and wall particles behind its walls, and, with an open top,
     // a tank height of splash above it.

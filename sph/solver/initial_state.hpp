@@ -17,6 +17,8 @@ struct InitialState {
     FluidParticles<Dim> fluid;
     std::vector<SolidBody<Dim>> bodies;  // the tank first, then the obstacles in scene order
     WallParticles<Dim> walls;            // Type I, empty unless the scene asks for them
+    WallParticles<Dim> dummies;          // Adami et al. 2012 wall dummies, empty unless the scene asks
+    Real dummy_volume = 0;               // their volume V_w = dx^Dim [m^Dim]
     Box<Dim> domain;                     // what the cell grid must cover, ghosts and walls included
     std::vector<std::string> notes;      // what the log should tell the user about the set-up
 };

@@ -91,7 +91,9 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts) {
         for (const std::string& note : init.notes) log << "  " << note << "\n";
         for (const std::string& w : startup_warnings(scene, StartupFacts{h, c0, H})) log << "  warning: " << w << "\n";
         log << "  " << init.fluid.size() << " fluid particles, " << init.walls.x.size() << " wall particles (Type I)"
-            << (ghosts.planes.empty() ? ", no ghosts" : ", mirror ghosts (Type II)") << "\n";
+            << (ghosts.planes.empty() ? ", no ghosts" : ", mirror ghosts (Type II)");
+        if (!init.dummies.x.empty()) log << ", " << init.dummies.x.size() << " wall dummies (Adami et al. 2012)";
+        log << "\n";
     }
 
     return std::visit(

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
+#include "boundaries/wall_pressure_adami.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
 #include "solver/density_reinitialisation.hpp"
@@ -47,7 +48,10 @@ public:
                TimeScheme scheme = TimeScheme::predictor_corrector,
                std::optional<ShepardDensityFilter> density_filter = std::nullopt)
         : scheme_(scheme), density_filter_(density_filter), phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
-          ghost_maker_(std::move(ghosts)), limits_(limits) {
+          dummies_(std::move(init.dummies)), dummy_volume_(init.dummy_volume), ghost_maker_(std::move(ghosts)), limits_(limits) {
+        wall_pressure_.gravity = phys_.gravity;
+        dummy_p_.assign(dummies_.x.size(), 0.0);
+        dummy_rho_.assign(dummies_.x.size(), phys_.eos.params.reference_density);
         grid_ = CellGrid<Dim>::covering(init.domain.lo, init.domain.hi, phys_.kernel.support_radius());
         // Wall particles never move: sort them into cell order once.
         wall_cells_.build(grid_, walls_.x);
@@ -103,6 +107,10 @@ public:
     const FluidParticles<Dim>& fluid() const { return fluid_; }
     const CellList<Dim>& fluid_cells() const { return fluid_cells_; }
     const WallParticles<Dim>& walls() const { return walls_; }
+    // Adami wall dummies and their pressure [Pa] and density at the last source refresh (empty without).
+    const WallParticles<Dim>& dummies() const { return dummies_; }
+    const std::vector<Real>& dummy_pressure() const { return dummy_p_; }
+    const std::vector<Real>& dummy_density() const { return dummy_rho_; }
     const CellGrid<Dim>& grid() const { return grid_; }
     const TimeStepBounds& last_bounds() const { return bounds_; }
     Real time() const { return time_; }
@@ -201,26 +209,38 @@ private:
         }
     }
 
-    // Fluid and ghosts, copied in cell order into the source block.
+    // Fluid, ghosts and wall dummies, copied in cell order into the source block.
     void gather_sources(const FluidParticles<Dim>& f) {
-        const Index nf = f.size();
-        const Index n = nf + ghosts_.size();
+        const Index nf = f.size(), ng = ghosts_.size();
+        const Index n = nf + ng + static_cast<Index>(dummies_.x.size());
         all_x_.resize(n);
         std::copy(f.x.begin(), f.x.end(), all_x_.begin());
         std::copy(ghosts_.x.begin(), ghosts_.x.end(), all_x_.begin() + nf);
+        std::copy(dummies_.x.begin(), dummies_.x.end(), all_x_.begin() + nf + ng);
         source_cells_.build(grid_, all_x_);
+        dummy_slot_.resize(dummies_.x.size());
+        const auto& order = source_cells_.order();
+        for (Index k = 0; k < n; ++k)
+            if (order[k] >= nf + ng) dummy_slot_[order[k] - nf - ng] = k;
         copy_source_fields(f);
     }
 
-    // The source block's fields from f and the ghosts, in the order source_cells_ already holds.
+    // The source block's fields from f, the ghosts and the dummies, in the order source_cells_ already
+    // holds; the dummies' pressure is extrapolated from the fluid just copied.
     void copy_source_fields(const FluidParticles<Dim>& f) {
-        const Index nf = f.size();
-        const Index n = nf + ghosts_.size();
+        const Index nf = f.size(), ng = ghosts_.size();
+        const Index n = nf + ng + static_cast<Index>(dummies_.x.size());
         sources_.resize(n);
         const auto& order = source_cells_.order();
 #pragma omp parallel for schedule(static)
         for (Index k = 0; k < n; ++k) {
             const Index s = order[k];
+            if (s >= nf + ng) {
+                sources_.x[k] = all_x_[s];
+                sources_.v[k] = Vec<Dim>::Zero();
+                sources_.body[k] = dummies_.body[s - nf - ng];
+                continue;  // rho, p, m: extrapolate_wall_pressure()
+            }
             const bool ghost = s >= nf;
             const Index i = ghost ? ghosts_.source[s - nf] : s;
             sources_.x[k] = all_x_[s];
@@ -230,6 +250,34 @@ private:
             sources_.m[k] = f.m[i];
             sources_.p_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
             sources_.body[k] = ghost ? ghosts_.body[s - nf] : -1;
+        }
+        if (!dummies_.x.empty()) extrapolate_wall_pressure();
+    }
+
+    // Adami et al. 2012: each dummy's pressure from the fluid sources around it (boundaries/wall_pressure_adami.hpp).
+    void extrapolate_wall_pressure() {
+        const Index nd = static_cast<Index>(dummies_.x.size());
+        const Real support2 = phys_.kernel.support_radius() * phys_.kernel.support_radius();
+        const auto& kernel = phys_.kernel;
+#pragma omp parallel for schedule(static)
+        for (Index w = 0; w < nd; ++w) {
+            typename WallPressureAdami2012<Dim>::Sums sums;
+            const Vec<Dim>& x_w = dummies_.x[w];
+            source_cells_.for_each_candidate(x_w, [&](Index j) {
+                if (sources_.body[j] >= 0) return;
+                const Vec<Dim> r_wf = x_w - sources_.x[j];
+                const Real r2 = r_wf.squaredNorm();
+                if (r2 < support2) WallPressureAdami2012<Dim>::add(sums, kernel.W(std::sqrt(r2)), sources_.p[j], sources_.rho[j], r_wf);
+            });
+            const Real p_w = wall_pressure_.pressure(sums);
+            const Real rho_w = phys_.eos.density(p_w);
+            const Index k = dummy_slot_[w];
+            dummy_p_[w] = p_w;
+            dummy_rho_[w] = rho_w;
+            sources_.p[k] = p_w;
+            sources_.rho[k] = rho_w;
+            sources_.m[k] = rho_w * dummy_volume_;
+            sources_.p_rho2[k] = p_w / (rho_w * rho_w);
         }
     }
 
@@ -265,6 +313,11 @@ private:
     FluidParticles<Dim> half_;
     std::vector<SolidBody<Dim>> bodies_;
     WallParticles<Dim> walls_;
+    WallParticles<Dim> dummies_;  // Adami wall dummies, fixed
+    Real dummy_volume_;           // V_w [m^Dim]
+    WallPressureAdami2012<Dim> wall_pressure_{};
+    std::vector<Index> dummy_slot_;  // source-block slot of each dummy
+    std::vector<Real> dummy_p_, dummy_rho_;
     GhostMaker<Dim> ghost_maker_;
     TimeStepLimits limits_;
     TimeStepBounds bounds_{};

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A Simulation's particles (fluid, then Type I walls) as an output snapshot.
+// A Simulation's particles (fluid, then Type I walls, then Adami wall dummies) as an output snapshot.
 #pragma once
 
 #include "io/snapshot.hpp"
@@ -38,6 +38,16 @@ Snapshot snapshot_of(const Sim& sim) {
         s.pressure.push_back(0.0);
         s.kind.push_back(static_cast<std::int32_t>(ParticleKind::wall));
         s.id.push_back(first_wall_id + static_cast<std::int64_t>(k));
+    }
+    const auto& d = sim.dummies();
+    const std::int64_t first_dummy_id = first_wall_id + static_cast<std::int64_t>(w.x.size());
+    for (std::size_t k = 0; k < d.x.size(); ++k) {
+        s.position.push_back(pad(d.x[k]));
+        s.velocity.push_back({0, 0, 0});
+        s.density.push_back(sim.dummy_density()[k]);
+        s.pressure.push_back(sim.dummy_pressure()[k]);
+        s.kind.push_back(static_cast<std::int32_t>(ParticleKind::wall));
+        s.id.push_back(first_dummy_id + static_cast<std::int64_t>(k));
     }
     return s;
 }
