@@ -43,6 +43,20 @@ TEST(Tait, ClippedTensionIsZeroBelowRho0) {
 
 // u(rho) is the work the pressure law stores: du/drho = p / rho^2 (central differences), u(rho0) = 0,
 // u >= 0 on both sides of rho0, and nothing stored where the pressure is clipped or flagged to zero.
+// The free-surface flag sets p = 0 below beta rho0. With the Tait tension kept (the paper's baseline)
+// the law jumps there from about -0.3 B to 0; with the tension clipped (negative_pressure = "zero")
+// it is continuous at the flag: the only monotone law with p(rho0) = 0 and the flag's p = 0 at beta rho0.
+TEST(Tait, ClippedTensionIsContinuousAtTheFreeSurfaceFlag) {
+    const Tait kept(TaitParams{1000, 24, 7, 0.95, true});
+    const Tait clipped(TaitParams{1000, 24, 7, 0.95, false});
+    const double flag = 0.95 * 1000, eps = 1e-9 * flag;
+    EXPECT_NEAR(clipped.pressure(flag + eps) - clipped.pressure(flag - eps), 0.0, 1e-12);
+    const double jump = kept.pressure(flag + eps) - kept.pressure(flag - eps);
+    EXPECT_NEAR(jump, kept.B * (std::pow(0.95, 7) - 1), 1e-6 * kept.B) << "the control: the kept tension jumps";
+    EXPECT_LT(jump, -0.3 * kept.B);
+    for (double rho = 940; rho < 1010; rho += 0.5) EXPECT_LE(clipped.pressure(rho), clipped.pressure(rho + 0.5));
+}
+
 TEST(Tait, ElasticEnergyIsThePressureWork) {
     const Tait eos = water(0.95);
     EXPECT_EQ(eos.elastic_energy(1000.0), 0.0);

@@ -16,6 +16,9 @@
 // to spray after the first wall impact.
 //
 // negative_pressure = false clips the tension the Tait law gives for rho < rho0 to zero (a scene choice).
+// That is the equation of state continuous at the flag: with the tension kept, p jumps at beta rho0
+// from B (beta^gamma - 1) = -0.30 B (-25 kPa at c0 = 24 m/s) to 0, and a law that is continuous there
+// (p = 0 at beta rho0 and at rho0) and monotone must be zero in between.
 //
 // Elastic (internal) energy per unit mass, the work the pressure law stores, u = int_rho0^rho p/rho'^2 drho':
 //   u(rho) = B [ (rho^(gamma-1) / rho0^gamma - 1/rho0) / (gamma - 1) + 1/rho - 1/rho0 ]
