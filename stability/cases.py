@@ -27,11 +27,13 @@ MODELS = {
     "delta-SPH 0.1": ["density_diffusion.delta=0.1"],
     "no tension": ["equation_of_state.negative_pressure=zero"],
     "no XSPH": ["xsph.epsilon=0"],
-    # the choices of scenes/*_modern.toml (issue 11), on each hard case's own geometry
-    "modern": ["density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01",
-               "xsph.neighbours=fluid"],
+    # the pair-term choices of scenes/*_modern.toml (issue 11), on each hard case's own geometry and
+    # walls (the Adami walls of the modern scenes cannot be switched on by --set)
+    "modern terms": ["density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01",
+                     "xsph.neighbours=fluid"],
+    "as written": [],  # a scene that already declares its model (the *_modern.toml presets)
 }
-ALL_MODELS = list(MODELS)
+ALL_MODELS = [m for m in MODELS if m != "as written"]
 
 
 @dataclass
@@ -105,17 +107,21 @@ CASES = [
     Case("still water 2D, 20 s", "stability/still_water_2d.toml",
          criteria=still_water(depth=0.2, sensor_depth=0.15)),
     Case("still water 3D, 20 s, dx = 25 mm", "stability/still_water_3d.toml", ["particle_spacing=0.025"],
-         models=["baseline", "artificial viscosity 0.01", "modern"],
+         models=["baseline", "artificial viscosity 0.01", "modern terms"],
          criteria=still_water(depth=0.2, sensor_depth=0.14)),
     Case("tall narrow column h/w = 4", "stability/tall_narrow_column_2d.toml"),
     Case("dam break, 10 across (dx = 14.6 mm)", "scenes/dam_break_obstacle_2d.toml",
          ["particle_spacing=0.01461"], models=["baseline"]),
     Case("dam break, 100 across (dx = 1.46 mm)", "scenes/dam_break_obstacle_2d.toml",
-         ["particle_spacing=0.001461"], models=["baseline", "no XSPH", "modern"]),
+         ["particle_spacing=0.001461"], models=["baseline", "no XSPH", "modern terms"]),
     Case("dam break inviscid (nu = 0, no AV)", "scenes/dam_break_obstacle_2d.toml",
          ["water.kinematic_viscosity=0"], models=["baseline", "predictor-corrector", "delta-SPH 0.1"]),
     Case("wall impact, 5 s, closed tank", "scenes/wall_impact_2d.toml",
          ["end_time=5", "tank.open_top=false"], criteria=conservation),
+    Case("still water 2D, 20 s, Adami walls", "tests/scenes/still_water_adami_2d.toml", ["end_time=20"],
+         models=["modern terms"], criteria=still_water(depth=0.2, sensor_depth=0.15)),
+    Case("wall impact, 5 s, closed tank, modern preset", "scenes/wall_impact_2d_modern.toml",
+         ["end_time=5", "tank.open_top=false"], models=["as written"], criteria=conservation),
     Case("tall column 3D, 20 mm", "scenes/tall_column_3d.toml", models=["baseline"]),
     Case("tall column 3D, 13.3 mm", "scenes/tall_column_3d.toml", ["particle_spacing=0.0133"],
          models=["baseline"]),
