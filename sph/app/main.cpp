@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     std::string output;
     bool overwrite = false;
     bool no_particles = false;
+    bool profile = false;
     int threads = 0;
     std::vector<std::string> overrides;
     run->add_option("scene", scene_file, "scene file (.toml), e.g. scenes/dam_break_obstacle_2d.toml")
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
         ->check(CLI::PositiveNumber);
     run->add_flag("--no-particles", no_particles, "write measurements only, no particle files");
+    run->add_flag("--profile", profile, "print the wall time of each phase of the time loop at the end");
 
     CLI11_PARSE(app, argc, argv);
 
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
         opts.overwrite = overwrite;
         opts.write_particles = !no_particles;
         opts.log = &std::cout;
+        opts.profile = profile;
         surge::run_scene(scene, opts);
         std::cout << "results in " << opts.output.string() << "\n";
         return 0;

@@ -46,15 +46,21 @@ SURGE_HD Pair<Dim> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, co
     return q;
 }
 
-template <class PhysicsT, int Dim = PhysicsT::dim>
+// What a rate pass computes: everything, or only d rho/dt and the XSPH drift (RatesOf::density).
+enum class RatesOf { all, density };
+
+template <class PhysicsT, RatesOf What = RatesOf::all, int Dim = PhysicsT::dim>
 FluidRates<Dim> fluid_rates(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb) {
     FluidRates<Dim> acc;
     const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
     nb.source_cells.for_each_candidate(i.x, [&](Index j) {
         const Vec<Dim> r_ij = i.x - nb.sources.x[j];
         const Real r2 = r_ij.squaredNorm();
-        if (r2 < support2) phys.pair(acc, make_pair(phys, i, nb.sources, j, r_ij, r2));
+        if (r2 >= support2) return;
+        if constexpr (What == RatesOf::all) phys.pair(acc, make_pair(phys, i, nb.sources, j, r_ij, r2));
+        else phys.density_pair(acc, make_pair(phys, i, nb.sources, j, r_ij, r2));
     });
+    if constexpr (What == RatesOf::density) return acc;
     nb.wall_cells.for_each_candidate(i.x, [&](Index j) {
         const Vec<Dim> r_ij = i.x - nb.walls.x[j];
         const Real r2 = r_ij.squaredNorm();

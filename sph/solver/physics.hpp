@@ -37,6 +37,14 @@ struct Physics {
         xsph.pair(acc, q);
         density_diffusion.pair(acc, q);
     }
+
+    // Only the terms of the density and drift rates (d rho/dt, XSPH): all that the Verlet half state
+    // is evaluated for. Same terms in the same order as pair(), so those rates come out bit-identical.
+    SURGE_HD void density_pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+        ContinuityDensity{}.pair(acc, q);
+        xsph.pair(acc, q);
+        density_diffusion.pair(acc, q);
+    }
 };
 
 }  // namespace surge

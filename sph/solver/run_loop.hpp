@@ -20,6 +20,7 @@
 #include "measure/diagnostics.hpp"
 #include "measure/measurement_set.hpp"
 #include "solver/escape_check.hpp"
+#include "solver/phase_times.hpp"
 #include "solver/run_options.hpp"
 #include "solver/snapshot_of.hpp"
 
@@ -70,14 +71,19 @@ public:
         try {
             for (;;) {
                 sim_.refresh();
-                measurements_.sample(sim_);
+                {
+                    const auto timed = sim_.phase_times().time(Phase::measurements);
+                    measurements_.sample(sim_);
+                }
                 const bool done = sim_.time() >= end - 1e-12;
                 if (done || sim_.time() >= next_output - 1e-12) {
+                    const auto timed = sim_.phase_times().time(Phase::output);
                     output(seconds_since(start));
                     next_output += scene_.output_interval;
                 }
                 if (done) break;
                 const double dt = sim_.step();
+                const auto timed = sim_.phase_times().time(Phase::guards);
                 guard_step(dt);
                 check_particles();
             }
@@ -259,6 +265,7 @@ private:
                           duration(wall).c_str(), wall, r.steps, r.particles, r.particle_steps_per_s, r.threads,
                           r.peak_memory_kb / 1024.0);
             *opts_.log << b << std::flush;
+            if (opts_.profile) sim_.phase_times().print(*opts_.log, wall, r.steps);
         }
         return r;
     }

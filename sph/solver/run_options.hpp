@@ -12,6 +12,7 @@ struct RunOptions {
     bool overwrite = false;        // replace an earlier run's results in `output`
     bool write_particles = true;   // particles/*.vtp at each output interval
     std::ostream* log = nullptr;   // progress lines; null: silent
+    bool profile = false;          // print the wall time of each phase at the end (to log)
 };
 
 struct RunSummary {

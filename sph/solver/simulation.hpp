@@ -36,6 +36,7 @@
 #include "solver/density_reinitialisation.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/initial_state.hpp"
+#include "solver/phase_times.hpp"
 
 namespace surge {
 
@@ -91,6 +92,7 @@ public:
     // Keeps the fluid arrays in cell order, so neighbour loops read memory in sequence;
     // fluid_cells() then indexes the fluid arrays directly.
     void sort_fluid() {
+        const auto timed = times_.time(Phase::sort);
         fluid_cells_.build(grid_, fluid_.x);
         fluid_.permute(fluid_cells_.order());
         fluid_cells_.build(grid_, fluid_.x);
@@ -121,6 +123,7 @@ public:
     const SourceBlock<Dim>& sources() const { return sources_; }
     const CellList<Dim>& source_cells() const { return source_cells_; }
     const CellList<Dim>& wall_cells() const { return wall_cells_; }
+    PhaseTimes& phase_times() { return times_; }
     const std::vector<SolidBody<Dim>>& bodies() const { return bodies_; }
 
 private:
@@ -138,7 +141,7 @@ private:
         half_ = fluid_;
         kick(half_, rates_n_, 0.5 * dt);
         drift(fluid_, half_, rates_n_, 0.5 * dt, half_);
-        evaluate(half_, rates_half_);
+        evaluate<RatesOf::density>(half_, rates_half_);  // the drift below reads no more
         drift(fluid_, half_, rates_half_, dt, fluid_);
         fluid_.v = half_.v;
         sort_fluid();
@@ -147,7 +150,8 @@ private:
         kick(fluid_, rates_n_, 0.5 * dt);
         // Measurements read the sources: give them (and the ghosts) v^{n+1}. The positions have not
         // moved since evaluate(), so the ghosts come out the same and the cell order stands.
-        ghost_maker_.make(fluid_, ghosts_);
+        make_ghosts(fluid_);
+        const auto timed = times_.time(Phase::sources);
         copy_source_fields(fluid_);
         fresh_ = true;
     }
@@ -157,8 +161,9 @@ private:
 
     // rho from the filter, at the current positions (their ghosts and sources built first).
     void reinitialise_density() {
-        ghost_maker_.make(fluid_, ghosts_);
+        make_ghosts(fluid_);
         gather_sources(fluid_);
+        const auto timed = times_.time(Phase::filter);
         const Neighbourhood<Dim> nb{sources_, source_cells_, walls_, wall_cells_};
         const Index n = fluid_.size();
         filtered_rho_.resize(n);
@@ -171,7 +176,8 @@ private:
     }
 
     // f.v += dt a
-    void kick(FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& rates, Real dt) const {
+    void kick(FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& rates, Real dt) {
+        const auto timed = times_.time(Phase::integrate);
         const Index n = f.size();
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) f.v[i] += dt * rates[i].dv_dt;
@@ -180,7 +186,8 @@ private:
     // out.x = base.x + dt (at.v + XSPH), out.rho = base.rho + dt D: positions and density move
     // together with at's velocity. out may be base.
     void drift(const FluidParticles<Dim>& base, const FluidParticles<Dim>& at,
-               const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) const {
+               const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) {
+        const auto timed = times_.time(Phase::integrate);
         const Index n = base.size();
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
@@ -195,22 +202,30 @@ private:
         f.p[i] = phys_.eos.pressure(f.rho[i]);
     }
 
-    // Rates of every fluid particle of state f.
+    // Rates of every fluid particle of state f (What = density: d rho/dt and XSPH only).
+    template <RatesOf What = RatesOf::all>
     void evaluate(const FluidParticles<Dim>& f, std::vector<FluidRates<Dim>>& rates) {
-        ghost_maker_.make(f, ghosts_);
+        make_ghosts(f);
         gather_sources(f);
+        const auto timed = times_.time(Phase::pairs);
         const Neighbourhood<Dim> nb{sources_, source_cells_, walls_, wall_cells_};
         const Index n = f.size();
         rates.resize(n);
         const PhysicsT& phys = phys_;
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
-            rates[i] = fluid_rates(phys, particle_ref(f, i), nb);
+            rates[i] = fluid_rates<PhysicsT, What>(phys, particle_ref(f, i), nb);
         }
+    }
+
+    void make_ghosts(const FluidParticles<Dim>& f) {
+        const auto timed = times_.time(Phase::ghosts);
+        ghost_maker_.make(f, ghosts_);
     }
 
     // Fluid, ghosts and wall dummies, copied in cell order into the source block.
     void gather_sources(const FluidParticles<Dim>& f) {
+        const auto timed = times_.time(Phase::sources);
         const Index nf = f.size(), ng = ghosts_.size();
         const Index n = nf + ng + static_cast<Index>(dummies_.x.size());
         all_x_.resize(n);
@@ -256,6 +271,7 @@ private:
 
     // Adami et al. 2012: each dummy's pressure from the fluid sources around it (boundaries/wall_pressure_adami.hpp).
     void extrapolate_wall_pressure() {
+        const auto timed = times_.time(Phase::wall_pressure);
         const Index nd = static_cast<Index>(dummies_.x.size());
         const Real support2 = phys_.kernel.support_radius() * phys_.kernel.support_radius();
         const auto& kernel = phys_.kernel;
@@ -284,7 +300,7 @@ private:
     // out = base + dt F, with F the rates evaluated at state `at`: positions move with at's velocity
     // plus its XSPH correction. out may be base (each particle reads before it writes).
     void advance(const FluidParticles<Dim>& base, const FluidParticles<Dim>& at,
-                 const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) const {
+                 const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) {
         drift(base, at, rates, dt, out);
         const Index n = base.size();
 #pragma omp parallel for schedule(static)
@@ -331,6 +347,7 @@ private:
     std::vector<FluidRates<Dim>> rates_n_;
     std::vector<FluidRates<Dim>> rates_half_;
     std::vector<Real> filtered_rho_;
+    PhaseTimes times_;
     Real time_ = 0;
     long steps_ = 0;
     bool fresh_ = false;
