@@ -102,9 +102,10 @@ struct WallPressureError {
     double floor, wall;
 };
 
-WallPressureError wall_pressure_error(const std::string& name, std::vector<std::string> sets) {
+WallPressureError wall_pressure_error(const std::string& name, std::vector<std::string> sets,
+                                      const std::string& scene = "tests/scenes/still_water_sensors_2d.toml") {
     sets.push_back("output_interval=0.5");
-    const Scene s = read_scene(test::source("tests/scenes/still_water_sensors_2d.toml"), sets);
+    const Scene s = read_scene(test::source(scene), sets);
     RunOptions opts;
     opts.output = test::fresh_output(name);
     opts.write_particles = false;
@@ -268,28 +269,13 @@ TEST(WallDummies, ExtrapolateStillWatersPressure) {
 // modern preset's choices: the floor within the 1 % (measured -0.2 %); the side-wall face,
 // which rings with the tank's sloshing, is recorded (measured +1.1 % over 1.5-3 s).
 TEST(StillWater, AdamiWallsCarryTheHydrostaticPressureOnTheFace) {
-    const Scene s = read_scene(test::source("tests/scenes/still_water_adami_2d.toml"),
-                               {"output_interval=0.5", "density_diffusion.model=fourtakas_2019",
-                                "artificial_viscosity.alpha=0.01", "xsph.neighbours=fluid"});
-    RunOptions opts;
-    opts.output = test::fresh_output("modern_still_adami");
-    opts.write_particles = false;
-    run_scene(s, opts);
-    const auto p = test::read_csv(opts.output / "measurements" / "pressure.csv");
-    const auto& t = p.column("time [s]");
-    auto mean_error = [&](const std::string& column, double depth) {
-        const auto& P = p.column(column);
-        double sum = 0;
-        int n = 0;
-        for (std::size_t k = 0; k < t.size(); ++k)
-            if (t[k] >= 1.5) sum += P[k], ++n;
-        return (sum / n - rho0 * g * depth) / (rho0 * g * depth);
-    };
-    const double floor = mean_error("P_floor [Pa]", 0.2), wall = mean_error("P_wall [Pa]", 0.15);
+    const auto [floor, wall] = wall_pressure_error(
+        "modern_still_adami", {"density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01", "xsph.neighbours=fluid"},
+        "tests/scenes/still_water_adami_2d.toml");
     RecordProperty("floor_pressure_error_adami", std::to_string(floor));
     RecordProperty("wall_pressure_error_adami", std::to_string(wall));
     EXPECT_LT(std::abs(floor), 0.01);
-    const auto d = test::read_csv(opts.output / "measurements" / "diagnostics.csv");
+    const auto d = test::read_csv(std::filesystem::path(SURGE_TEST_OUTPUT) / "modern_still_adami" / "measurements" / "diagnostics.csv");
     for (double m : d.column("mass [kg]")) EXPECT_EQ(m, d.column("mass [kg]").front());
     EXPECT_LT(d.column("max_speed [m/s]").back(), 0.01 * std::sqrt(g * 0.2)) << "still water should come to rest";
 }
