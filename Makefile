@@ -15,8 +15,8 @@ build: deps
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# A small campaign of the default scene: SPH at 6 and 4 mm, interFoam at levels 1 and 2, then the
-# comparison (results/demo/report.md). A few minutes on 2 cores; replaces results/demo/.
+# A small campaign of the default scene: SPH (baseline and modern) at 6 and 4 mm, interFoam at levels 1 and 2, then the
+# comparison (results/demo/report.md). About 6 minutes on 2 cores; replaces results/demo/.
 demo: build
 	compare/campaign --preset demo --output results/demo --overwrite
 
