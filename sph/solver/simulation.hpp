@@ -51,8 +51,6 @@ public:
         : scheme_(scheme), density_filter_(density_filter), phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           dummies_(std::move(init.dummies)), dummy_volume_(init.dummy_volume), ghost_maker_(std::move(ghosts)), limits_(limits) {
         wall_pressure_.gravity = phys_.gravity;
-        dummy_p_.assign(dummies_.x.size(), 0.0);
-        dummy_rho_.assign(dummies_.x.size(), phys_.eos.params.reference_density);
         grid_ = CellGrid<Dim>::covering(init.domain.lo, init.domain.hi, phys_.kernel.support_radius());
         // Wall particles never move: sort them into cell order once.
         wall_cells_.build(grid_, walls_.x);
@@ -109,10 +107,10 @@ public:
     const FluidParticles<Dim>& fluid() const { return fluid_; }
     const CellList<Dim>& fluid_cells() const { return fluid_cells_; }
     const WallParticles<Dim>& walls() const { return walls_; }
-    // Adami wall dummies and their pressure [Pa] and density at the last source refresh (empty without).
+    // Adami wall dummies (empty without) and the source-block slot of dummy w, where its pressure and
+    // density of the last source refresh are.
     const WallParticles<Dim>& dummies() const { return dummies_; }
-    const std::vector<Real>& dummy_pressure() const { return dummy_p_; }
-    const std::vector<Real>& dummy_density() const { return dummy_rho_; }
+    Index dummy_slot(Index w) const { return dummy_slot_[w]; }
     const CellGrid<Dim>& grid() const { return grid_; }
     const TimeStepBounds& last_bounds() const { return bounds_; }
     Real time() const { return time_; }
@@ -288,8 +286,6 @@ private:
             const Real p_w = wall_pressure_.pressure(sums);
             const Real rho_w = phys_.eos.density(p_w);
             const Index k = dummy_slot_[w];
-            dummy_p_[w] = p_w;
-            dummy_rho_[w] = rho_w;
             sources_.p[k] = p_w;
             sources_.rho[k] = rho_w;
             sources_.m[k] = rho_w * dummy_volume_;
@@ -333,7 +329,6 @@ private:
     Real dummy_volume_;           // V_w [m^Dim]
     WallPressureAdami2012<Dim> wall_pressure_{};
     std::vector<Index> dummy_slot_;  // source-block slot of each dummy
-    std::vector<Real> dummy_p_, dummy_rho_;
     GhostMaker<Dim> ghost_maker_;
     TimeStepLimits limits_;
     TimeStepBounds bounds_{};
