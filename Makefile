@@ -2,6 +2,8 @@
 # The README's commands. Each target installs what is missing first, so a fresh machine needs nothing else.
 BUILD ?= build
 JOBS ?= $(shell nproc)
+# The CUDA sources are compiled where nvcc is on PATH (their tests skip without a GPU); CUDA=OFF to skip them.
+CUDA ?= $(shell command -v nvcc >/dev/null 2>&1 && echo ON || echo OFF)
 
 .PHONY: deps build test demo stability clean
 
@@ -9,7 +11,7 @@ deps:
 	scripts/install-deps
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSURGE_CUDA=$(CUDA)
 	cmake --build $(BUILD) -j $(JOBS)
 
 test: build

@@ -6,6 +6,7 @@ add_executable(surge_tests
   test_tait.cpp
   test_cell_list.cpp
   test_pair_terms.cpp
+  test_pair_arithmetic.cpp
   test_ghosts.cpp
   test_scene_errors.cpp
   test_vtk_output.cpp
@@ -47,3 +48,15 @@ add_test(NAME cli_signals_and_exit_codes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/signals_and_exit_codes.sh $<TARGET_FILE:surge> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/output/cli_signals)
 set_tests_properties(cli_signals_and_exit_codes PROPERTIES TIMEOUT 300)
+
+# The pair terms compiled for the device against the host (tests/cuda/test_device_pairs.cu); it skips
+# without a GPU. --expt-relaxed-constexpr: Eigen's constexpr helpers in device code; 20012: Eigen's
+# defaulted functions carry __host__ __device__, which nvcc ignores and warns about.
+if(SURGE_CUDA)
+  add_executable(surge_cuda_tests cuda/test_device_pairs.cu)
+  target_include_directories(surge_cuda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sph)
+  target_link_libraries(surge_cuda_tests PRIVATE Eigen3::Eigen GTest::gtest_main CUDA::cudart)
+  target_compile_options(surge_cuda_tests PRIVATE --expt-relaxed-constexpr -diag-suppress=20012)
+  add_test(NAME cuda_device_pairs COMMAND surge_cuda_tests)
+  set_tests_properties(cuda_device_pairs PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endif()

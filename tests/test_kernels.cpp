@@ -81,7 +81,7 @@ TYPED_TEST(KernelTest, DerivativeMatchesFiniteDifference) {
     for (double q = 0.05; q < 2.0; q += 0.1) {
         const double r = q * k.h, e = 1e-7;
         const double fd = (k.W(r + e) - k.W(r - e)) / (2 * e);
-        EXPECT_NEAR(k.dW_dr(r), fd, 1e-5 * std::abs(k.W(0)) / k.h) << "q = " << q;
+        EXPECT_NEAR(k.dW_dr(r), fd, 1e-5 * std::abs(k.W(0.0)) / k.h) << "q = " << q;
     }
 }
 

@@ -22,7 +22,8 @@ struct HydrostaticOffset {
     Real inv_B;             // 1 / B [1/Pa]
 
     // rho^H_ji [kg/m^3] for a height difference z_ij = z_i - z_j [m], at particle i's rho_i, p_i.
-    SURGE_HD Real operator()(Real z_ij, Real rho_i, Real p_i) const {
+    template <class T>
+    SURGE_HD T operator()(T z_ij, T rho_i, T p_i) const {
         return g_over_c0sq_rho0 * rho_i * rho_i * z_ij / (1.0 + p_i * inv_B);
     }
 };

@@ -18,13 +18,13 @@ struct ArtificialViscosityMonaghan1992 {
     Real h;      // [m]
     Real eta2;   // 0.01 h^2 [m^2]
 
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        const Real vr = q.v_ij.dot(q.r_ij);
-        if (vr >= 0.0) return;  // only approaching pairs are damped
-        const Real mu = h * vr / (q.r2 + eta2);
-        const Real rho_bar = 0.5 * (q.rho_i + q.rho_j);
-        const Real Pi = (-alpha * c0 * mu + beta * mu * mu) / rho_bar;
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
+        const T vr = q.v_ij.dot(q.r_ij);
+        const T mu = h * vr / (q.r2 + eta2);
+        const T rho_bar = 0.5 * (q.rho_i + q.rho_j);
+        // Only approaching pairs are damped; the others subtract a zero vector (a select, not a branch).
+        const T Pi = select(vr < 0.0, T((-alpha * c0 * mu + beta * mu * mu) / rho_bar), T(0.0));
         acc.dv_dt -= q.m_j * Pi * q.grad_W;
     }
 };

@@ -9,8 +9,8 @@
 namespace surge {
 
 struct ContinuityDensity {
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
         acc.drho_dt += q.m_j * q.v_ij.dot(q.grad_W);
     }
 };

@@ -20,10 +20,10 @@ struct DensityDiffusionMolteni2009 {
     Real c0;     // [m/s]
     Real eta2;   // 0.01 h^2 [m^2]
 
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
         // (x_j - x_i) . grad_i W = -r_ij . grad_W >= 0, so the term moves rho_i towards rho_j.
-        const Real psi_dot_grad = 2.0 * (q.rho_j - q.rho_i) * (-q.r_ij.dot(q.grad_W)) / (q.r2 + eta2);
+        const T psi_dot_grad = 2.0 * (q.rho_j - q.rho_i) * (-q.r_ij.dot(q.grad_W)) / (q.r2 + eta2);
         acc.drho_dt += delta * h * c0 * psi_dot_grad * q.m_j / q.rho_j;
     }
 };

@@ -28,13 +28,13 @@ struct DensityDiffusionFourtakas2019 {
     Real eta2;   // 0.01 h^2 [m^2]
     HydrostaticOffset rho_H;
 
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        if (q.j_is_boundary) return;
-        const Real rho_T = q.rho_j - q.rho_i - rho_H(q.r_ij[Dim - 1], q.rho_i, q.p_i);
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
+        const T rho_T = q.rho_j - q.rho_i - rho_H(q.r_ij[Dim - 1], q.rho_i, q.p_i);
         // (x_j - x_i) . grad_i W = -r_ij . grad_W >= 0, so the term moves rho_i towards rho_j - rho^H_ji.
-        const Real psi_dot_grad = 2.0 * rho_T * (-q.r_ij.dot(q.grad_W)) / (q.r2 + eta2);
-        acc.drho_dt += delta * h * c0 * psi_dot_grad * q.m_j / q.rho_j;
+        const T psi_dot_grad = 2.0 * rho_T * (-q.r_ij.dot(q.grad_W)) / (q.r2 + eta2);
+        // Ghosts are skipped: they add zero, which leaves the sum as it is (a select, not a branch).
+        acc.drho_dt += select(q.j_is_boundary, T(0.0), T(delta * h * c0 * psi_dot_grad * q.m_j / q.rho_j));
     }
 };
 

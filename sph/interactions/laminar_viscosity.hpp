@@ -14,11 +14,11 @@ struct LaminarViscosityLoShao2002 {
     Real nu;    // kinematic viscosity [m^2/s]
     Real eta2;  // 0.01 h^2 [m^2]
 
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        const Real mu_sum = nu * (q.rho_i + q.rho_j);
-        const Real rho_sum = q.rho_i + q.rho_j;
-        const Real coeff = 4.0 * q.m_j * mu_sum * q.r_ij.dot(q.grad_W) / (rho_sum * rho_sum * (q.r2 + eta2));
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
+        const T mu_sum = nu * (q.rho_i + q.rho_j);
+        const T rho_sum = q.rho_i + q.rho_j;
+        const T coeff = 4.0 * q.m_j * mu_sum * q.r_ij.dot(q.grad_W) / (rho_sum * rho_sum * (q.r2 + eta2));
         acc.dv_dt += coeff * q.v_ij;
     }
 };

@@ -6,31 +6,33 @@
 #pragma once
 
 #include "core/device.hpp"
+#include "core/arithmetic.hpp"
 #include "core/vec.hpp"
 
 namespace surge {
 
-template <int Dim>
+// T is the arithmetic of the pair: Real on the host, float or double on a device (core/arithmetic.hpp).
+template <int Dim, class T = Real>
 struct Pair {
-    Vec<Dim> r_ij;
-    Vec<Dim> v_ij;
-    Vec<Dim> grad_W;
-    Real r2;
-    Real W;
-    Real m_j;
-    Real rho_i, rho_j;
-    Real p_i, p_j;
-    Real p_rho2_i, p_rho2_j;  // p / rho^2, computed once per particle rather than per pair
-    bool j_is_boundary;       // j is not fluid: a mirrored ghost (Type II) or a wall dummy particle
+    VecOf<Dim, T> r_ij;
+    VecOf<Dim, T> v_ij;
+    VecOf<Dim, T> grad_W;
+    T r2;
+    T W;
+    T m_j;
+    T rho_i, rho_j;
+    T p_i, p_j;
+    T p_rho2_i, p_rho2_j;      // p / rho^2, computed once per particle rather than per pair
+    bool j_is_boundary;        // j is not fluid: a mirrored ghost (Type II) or a wall dummy particle
 };
 
 // Rates of one fluid particle, summed over its neighbours.
-template <int Dim>
+template <int Dim, class T = Real>
 struct FluidRates {
-    Vec<Dim> dv_dt = Vec<Dim>::Zero();     // [m/s^2]
-    Real drho_dt = 0;                      // [kg/m^3/s]
-    Vec<Dim> xsph_dv = Vec<Dim>::Zero();   // XSPH velocity correction [m/s]
-    Real wall_stiffness = 0;               // largest Type I wall stiffness felt [1/s^2]
+    VecOf<Dim, T> dv_dt = VecOf<Dim, T>::Zero();     // [m/s^2]
+    T drho_dt = T(0.0);                              // [kg/m^3/s]
+    VecOf<Dim, T> xsph_dv = VecOf<Dim, T>::Zero();   // XSPH velocity correction [m/s]
+    T wall_stiffness = T(0.0);                       // largest Type I wall stiffness felt [1/s^2]
 
     template <class A>
     void archive(A& a) {
@@ -41,8 +43,8 @@ struct FluidRates {
 // A switched-off term: a type whose pair contribution is nothing (Oceananigans' `Nothing`).
 struct Off {
     static constexpr const char* name = "none";
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>&, const Pair<Dim>&) const {}
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>&, const Pair<Dim, T>&) const {}
 };
 
 }  // namespace surge

@@ -11,9 +11,9 @@
 namespace surge {
 
 struct SymmetricPressureGradient {
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        const Real coeff = q.p_rho2_i + q.p_rho2_j;  // p_i / rho_i^2 + p_j / rho_j^2
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
+        const T coeff = q.p_rho2_i + q.p_rho2_j;  // p_i / rho_i^2 + p_j / rho_j^2
         acc.dv_dt -= q.m_j * coeff * q.grad_W;
     }
 };

@@ -19,11 +19,12 @@ struct XsphMonaghan1989 {
     Real epsilon;     // [-]
     bool fluid_only;  // skip ghost neighbours
 
-    template <int Dim>
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
-        if (fluid_only && q.j_is_boundary) return;
-        const Real rho_bar = 0.5 * (q.rho_i + q.rho_j);
-        acc.xsph_dv -= epsilon * q.m_j / rho_bar * q.W * q.v_ij;
+    template <int Dim, class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
+        const T rho_bar = 0.5 * (q.rho_i + q.rho_j);
+        // A skipped ghost subtracts a zero vector, which leaves the sum as it is: a select, not a branch.
+        const T w = epsilon * q.m_j / rho_bar * q.W;
+        acc.xsph_dv -= (fluid_only ? select(q.j_is_boundary, T(0.0), w) : w) * q.v_ij;
     }
 };
 

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/device.hpp"
+#include "core/arithmetic.hpp"
 #include "core/vec.hpp"
 
 namespace surge {
@@ -31,24 +32,36 @@ struct CubicSpline {
 
     SURGE_HD Real support_radius() const { return 2.0 * h; }
 
-    SURGE_HD Real W(Real r) const {
-        const Real q = r * inv_h;
-        if (q <= 1.0) return alpha_d * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-        if (q <= 2.0) {
-            const Real s = 2.0 - q;
+    // T: Real, or float / double in a device kernel (core/arithmetic.hpp).
+    template <Arithmetic T>
+    SURGE_HD T W(T r) const {
+        const T q = r * inv_h;
+        auto inner = [&] { return alpha_d * (1.0 - 1.5 * q * q + 0.75 * q * q * q); };
+        auto outer = [&] {
+            const T s = 2.0 - q;
             return 0.25 * alpha_d * s * s * s;
-        }
-        return 0.0;
+        };
+        return piecewise(q, inner, outer);
     }
 
-    SURGE_HD Real dW_dr(Real r) const {
-        const Real q = r * inv_h;
-        if (q <= 1.0) return alpha_d * inv_h * (-3.0 * q + 2.25 * q * q);
-        if (q <= 2.0) {
-            const Real s = 2.0 - q;
+    template <Arithmetic T>
+    SURGE_HD T dW_dr(T r) const {
+        const T q = r * inv_h;
+        auto inner = [&] { return alpha_d * inv_h * (-3.0 * q + 2.25 * q * q); };
+        auto outer = [&] {
+            const T s = 2.0 - q;
             return -0.75 * alpha_d * inv_h * s * s;
-        }
-        return 0.0;
+        };
+        return piecewise(q, inner, outer);
+    }
+
+private:
+    // inner() for q <= 1, outer() for 1 < q <= 2, 0 beyond.
+    template <Arithmetic T, class Inner, class Outer>
+    SURGE_HD static T piecewise(T q, Inner inner, Outer outer) {
+        if (q <= 1.0) return inner();
+        if (q <= 2.0) return outer();
+        return T(0);
     }
 };
 

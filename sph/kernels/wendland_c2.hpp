@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/device.hpp"
+#include "core/arithmetic.hpp"
 #include "core/vec.hpp"
 
 namespace surge {
@@ -29,17 +30,20 @@ struct WendlandC2 {
 
     SURGE_HD Real support_radius() const { return 2.0 * h; }
 
-    SURGE_HD Real W(Real r) const {
-        const Real q = r * inv_h;
-        if (q >= 2.0) return 0.0;
-        const Real s = 1.0 - 0.5 * q;
+    // T: Real, or float / double in a device kernel (core/arithmetic.hpp).
+    template <Arithmetic T>
+    SURGE_HD T W(T r) const {
+        const T q = r * inv_h;
+        if (q >= 2.0) return T(0);
+        const T s = 1.0 - 0.5 * q;
         return alpha_d * s * s * s * s * (2.0 * q + 1.0);
     }
 
-    SURGE_HD Real dW_dr(Real r) const {
-        const Real q = r * inv_h;
-        if (q >= 2.0) return 0.0;
-        const Real s = 1.0 - 0.5 * q;
+    template <Arithmetic T>
+    SURGE_HD T dW_dr(T r) const {
+        const T q = r * inv_h;
+        if (q >= 2.0) return T(0);
+        const T s = 1.0 - 0.5 * q;
         return -5.0 * alpha_d * inv_h * q * s * s * s;
     }
 };

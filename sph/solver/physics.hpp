@@ -29,7 +29,8 @@ struct Physics {
     Vec<Dim> gravity;  // [m/s^2]
 
     // Everything one neighbour j adds to particle i.
-    SURGE_HD void pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+    template <class T>
+    SURGE_HD void pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
         ContinuityDensity{}.pair(acc, q);
         SymmetricPressureGradient{}.pair(acc, q);
         viscosity.pair(acc, q);
@@ -40,7 +41,8 @@ struct Physics {
 
     // Only the terms of the density and drift rates (d rho/dt, XSPH): all that the Verlet half state
     // is evaluated for. Same terms in the same order as pair(), so those rates come out bit-identical.
-    SURGE_HD void density_pair(FluidRates<Dim>& acc, const Pair<Dim>& q) const {
+    template <class T>
+    SURGE_HD void density_pair(FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) const {
         ContinuityDensity{}.pair(acc, q);
         xsph.pair(acc, q);
         density_diffusion.pair(acc, q);

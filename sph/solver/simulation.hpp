@@ -231,9 +231,7 @@ private:
         rates.resize(n);
         const PhysicsT& phys = phys_;
 #pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            rates[i] = fluid_rates<PhysicsT, What>(phys, particle_ref(f, i), nb);
-        }
+        for (Index i = 0; i < n; ++i) rates[i] = fluid_rates<PhysicsT, What>(phys, particle_ref(f, i), nb);
     }
 
     void make_ghosts(const FluidParticles<Dim>& f) {
