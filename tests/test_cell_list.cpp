@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The cell list finds exactly the pairs a brute-force N^2 search finds, on random particles and on
-// particles placed exactly on cell edges, in 2D and 3D; and its order is a permutation sorted by cell.
+// particles placed exactly on cell edges, in 2D and 3D; its order is a permutation sorted by cell; and
+// the neighbour count --profile prints is the N^2 count.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include <omp.h>
 
+#include "measure/neighbour_count.hpp"
 #include "neighbours/cell_list.hpp"
 
 namespace surge {
@@ -164,6 +166,44 @@ TEST(CellList, AdoptSortedIsWhatARebuildOfTheSortedCopyGives) {
     EXPECT_EQ(cells.order(), rebuilt.order());
     EXPECT_EQ(cells.cell_start(), rebuilt.cell_start());
     EXPECT_EQ(candidate_sequences(cells, sorted), candidate_sequences(rebuilt, sorted));
+}
+
+}  // namespace
+}  // namespace surge
+
+namespace surge {
+namespace {
+
+// count_neighbours (what --profile prints) against an N^2 count: a 20 x 20 lattice (h = 1.3 dx, support
+// 2.6 dx: 21 lattice points in reach of an interior particle) with the left column marked as ghosts.
+TEST(NeighbourCount, IsTheBruteForceCount) {
+    const double dx = 0.01, support = 2.6 * dx;
+    FluidParticles<2> f;
+    for (int a = 0; a < 20; ++a)
+        for (int b = 0; b < 20; ++b) f.push_back(Vec<2>(a * dx, b * dx), 1000.0, 0.1);
+    const auto grid = CellGrid<2>::covering(Vec<2>(-0.05, -0.05), Vec<2>(0.25, 0.25), support);
+    CellList<2> cells;
+    cells.build(grid, f.x);
+    f.permute(cells.order());
+    cells.adopt_sorted();
+    SourceBlock<2> s;
+    s.resize(f.size());
+    for (Index k = 0; k < f.size(); ++k) {
+        s.x[k] = f.x[k];
+        s.body[k] = f.x[k][0] < 0.5 * dx ? 0 : -1;
+    }
+    long all = 0, fluid = 0;
+    for (Index i = 0; i < f.size(); ++i)
+        for (Index j = 0; j < f.size(); ++j)
+            if ((f.x[i] - f.x[j]).squaredNorm() < support * support) {
+                ++all;
+                if (s.body[j] < 0) ++fluid;
+            }
+    const NeighbourCount n = count_neighbours(f, s, cells, support);
+    EXPECT_DOUBLE_EQ(n.mean, double(all) / f.size());
+    EXPECT_DOUBLE_EQ(n.mean_fluid, double(fluid) / f.size());
+    EXPECT_LT(n.mean, 21.0);  // the edges have fewer
+    EXPECT_GT(n.mean, 15.0);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "io/vtk_series.hpp"
 #include "measure/diagnostics.hpp"
 #include "measure/measurement_set.hpp"
+#include "measure/neighbour_count.hpp"
 #include "solver/instability_report.hpp"
 #include "solver/phase_times.hpp"
 #include "solver/run_context.hpp"
@@ -266,7 +267,16 @@ private:
                           status == "completed" ? "done" : status.c_str(), duration(wall).c_str(), wall, r.steps,
                           r.particles, r.particle_steps_per_s, r.threads, r.peak_memory_kb * 1024.0 / 1e6);
             *opts_.log << b << std::flush;
-            if (opts_.profile) sim_.phase_times().print(*opts_.log, wall - progress_.wall_s, r.steps - first_step_);
+            if (opts_.profile) {
+                sim_.phase_times().print(*opts_.log, wall - progress_.wall_s, r.steps - first_step_);
+                sim_.refresh();  // the sources of the final state (a no-op when the last step left them fresh)
+                const NeighbourCount nb = count_neighbours(sim_.fluid(), sim_.sources(), sim_.source_cells(),
+                                                           sim_.physics().kernel.support_radius());
+                std::snprintf(b, sizeof b,
+                              "neighbours per fluid particle at the end (itself included, within 2h): %.2f, of them fluid %.2f\n",
+                              nb.mean, nb.mean_fluid);
+                *opts_.log << b << std::flush;
+            }
         }
         return r;
     }
