@@ -177,23 +177,38 @@ private:
         throw InstabilityError(s.str());
     }
 
+    // Where particle i is, obstacles included.
+    Whereabouts where_is(Index i) const {
+        const Vec<Dim>& x = sim_.fluid().x[i];
+        Whereabouts w = whereabouts(x, ctx_.tank, ctx_.escape);
+        for (const Box<Dim>& b : ctx_.obstacles)
+            if (deep_inside(x, b, ctx_.escape.tolerance)) w = Whereabouts::through_wall;
+        return w;
+    }
+
+    bool out_of_band(Index i) const {
+        return std::abs(sim_.fluid().rho[i] / ctx_.diagnostics.rho0() - 1.0) > ctx_.density_band;
+    }
+
     // Stops on a particle through a wall or with a density outside the band; removes splashes that
-    // left an open tank, and says so.
+    // left an open tank, and says so. A parallel pass first asks whether any particle needs it; nearly
+    // every step none does, and the serial pass that names them is skipped.
     void check_particles() {
         const auto& f = sim_.fluid();
+        long flagged = 0;
+#pragma omp parallel for schedule(static) reduction(+ : flagged)
+        for (Index i = 0; i < f.size(); ++i) flagged += out_of_band(i) || where_is(i) != Whereabouts::inside;
+        if (flagged == 0) return;
         std::vector<char> keep(f.size(), 1);
         long escaped = 0, crossed = 0, dense = 0;
         std::ostringstream where, density;
         where.precision(4);
         density.precision(4);
-        const double rho0 = ctx_.diagnostics.rho0();
         for (Index i = 0; i < f.size(); ++i) {
-            if (std::abs(f.rho[i] / rho0 - 1.0) > ctx_.density_band && dense++ < 5)
+            if (out_of_band(i) && dense++ < 5)
                 density << "\n    particle id " << f.id[i] << " at (" << f.x[i].transpose() << ") m, rho = " << f.rho[i]
                         << " kg/m^3";
-            Whereabouts w = whereabouts(f.x[i], ctx_.tank, ctx_.escape);
-            for (const Box<Dim>& b : ctx_.obstacles)
-                if (deep_inside(f.x[i], b, ctx_.escape.tolerance)) w = Whereabouts::through_wall;
+            const Whereabouts w = where_is(i);
             if (w == Whereabouts::inside) continue;
             if (w == Whereabouts::escaped) {
                 keep[i] = 0;
