@@ -56,7 +56,9 @@ struct CubicSpline {
     }
 
 private:
-    // inner() for q <= 1, outer() for 1 < q <= 2, 0 beyond.
+    // inner() for q <= 1, outer() for 1 < q <= 2, 0 beyond. W and dW/dr branch through this one helper,
+    // so a pair's two kernel calls have the same branch tree, which the compiler can share: the pair
+    // passes measured 3 % faster than with the branches written out in each (bench/README.md).
     template <Arithmetic T, class Inner, class Outer>
     SURGE_HD static T piecewise(T q, Inner inner, Outer outer) {
         if (q <= 1.0) return inner();
