@@ -68,12 +68,18 @@ void expect_device_matches_host(const PhysicsT& phys, const char* name, double t
     std::vector<FluidRates<Dim, T>> device;
     run_on_device<T>(phys, samples, device);
     if (::testing::Test::HasFatalFailure()) return;
+    std::vector<FluidRates<Dim, double>> exact;
+    std::vector<FluidRates<Dim, T>> host;
+    for (const auto& s : samples) {
+        exact.push_back(pair_rates<double>(phys, s));
+        host.push_back(pair_rates<T>(phys, s));
+    }
     double worst_relative = 0;
     for (int c = 0; c < 2 * Dim + 1; ++c) {
         double scale = 0, worst = 0;
-        for (const auto& s : samples) scale = std::max(scale, std::abs(component(pair_rates<double>(phys, s), c)));
+        for (const auto& e : exact) scale = std::max(scale, std::abs(component(e, c)));
         for (std::size_t k = 0; k < samples.size(); ++k)
-            worst = std::max(worst, std::abs(component(device[k], c) - component(pair_rates<T>(phys, samples[k]), c)));
+            worst = std::max(worst, std::abs(component(device[k], c) - component(host[k], c)));
         EXPECT_LE(worst, tolerance * scale) << "component " << c << " of " << Dim << "D, " << sizeof(T) * 8 << "-bit";
         if (scale > 0) worst_relative = std::max(worst_relative, worst / scale);
     }
