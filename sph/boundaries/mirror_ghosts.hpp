@@ -60,6 +60,64 @@ struct Ghosts {
     }
 };
 
+// The velocity of a ghost of a particle moving at v, reflected across the axes in `flipped`.
+template <int Dim>
+SURGE_HD Vec<Dim> ghost_velocity(const Vec<Dim>& v, std::uint8_t flipped, GhostVelocity velocity) {
+    Vec<Dim> vg = (velocity == GhostVelocity::opposite) ? Vec<Dim>(-v) : v;
+    if (velocity == GhostVelocity::mirrored)
+        for (int a = 0; a < Dim; ++a)
+            if (flipped & (1u << a)) vg[a] = -vg[a];
+    return vg;
+}
+
+// The ghosts of one fluid particle at x moving at v: emit(x_g, v_g, body, flipped) for each, in the
+// same order everywhere (the host's GhostMaker and the device pipeline's count and write passes).
+template <int Dim, class Emit>
+SURGE_HD void for_each_mirror_image(const MirrorPlane<Dim>* planes, int n_planes, Real reach, GhostVelocity velocity,
+                                    const Vec<Dim>& x, const Vec<Dim>& v, Emit&& emit) {
+    // Nearest plane in reach on each axis.
+    const MirrorPlane<Dim>* near[Dim] = {};
+    Real dist[Dim];
+    int k = 0;
+    for (int p = 0; p < n_planes; ++p) {
+        const MirrorPlane<Dim>& pl = planes[p];
+        const Real d = pl.distance(x);
+        if (d < 0.0 || d >= reach || !pl.covers(x)) continue;
+        if (near[pl.axis] == nullptr) ++k;
+        else if (d >= dist[pl.axis]) continue;
+        near[pl.axis] = &pl;
+        dist[pl.axis] = d;
+    }
+    if (k == 0) return;
+    const MirrorPlane<Dim>* used[Dim] = {};
+    int n_used = 0;
+    for (int a = 0; a < Dim; ++a)
+        if (near[a]) used[n_used++] = near[a];
+    // True when no other face of the plane's body is closer to xg, measured inside the body.
+    auto nearest_face = [&](const MirrorPlane<Dim>& pl, const Vec<Dim>& xg) {
+        const Real depth = -pl.distance(xg);
+        for (int q = 0; q < n_planes; ++q)
+            if (&planes[q] != &pl && planes[q].body == pl.body && -planes[q].distance(xg) < depth) return false;
+        return true;
+    };
+    for (int subset = 1; subset < (1 << n_used); ++subset) {
+        Vec<Dim> xg = x;
+        bool kept = true;
+        Index body = -1;
+        std::uint8_t flipped = 0;
+        for (int s = 0; s < n_used; ++s) {
+            if (!(subset & (1 << s))) continue;
+            const MirrorPlane<Dim>& pl = *used[s];
+            xg[pl.axis] = 2.0 * pl.position - xg[pl.axis];
+            flipped |= static_cast<std::uint8_t>(1u << pl.axis);
+            if (body < 0) body = pl.body;
+        }
+        for (int s = 0; s < n_used; ++s)
+            if ((subset & (1 << s)) && used[s]->bounded && !nearest_face(*used[s], xg)) kept = false;
+        if (kept) emit(xg, ghost_velocity(v, flipped, velocity), body, flipped);
+    }
+}
+
 template <int Dim>
 struct GhostMaker {
     std::vector<MirrorPlane<Dim>> planes;
@@ -92,66 +150,19 @@ struct GhostMaker {
     // The ghosts' velocities from new fluid velocities, the fluid not having moved since make().
     void update_velocities(const FluidParticles<Dim>& fluid, Ghosts<Dim>& g) const {
 #pragma omp parallel for schedule(static)
-        for (Index k = 0; k < g.size(); ++k) {
-            const Vec<Dim>& v = fluid.v[g.source[k]];
-            Vec<Dim> vg = (velocity == GhostVelocity::opposite) ? Vec<Dim>(-v) : v;
-            if (velocity == GhostVelocity::mirrored)
-                for (int a = 0; a < Dim; ++a)
-                    if (g.flipped[k] & (1u << a)) vg[a] = -vg[a];
-            g.v[k] = vg;
-        }
+        for (Index k = 0; k < g.size(); ++k) g.v[k] = ghost_velocity(fluid.v[g.source[k]], g.flipped[k], velocity);
     }
 
 private:
-    // True when no other face of the plane's body is closer to xg, measured inside the body.
-    bool nearest_face(const MirrorPlane<Dim>& pl, const Vec<Dim>& xg) const {
-        const Real depth = -pl.distance(xg);
-        for (const MirrorPlane<Dim>& q : planes)
-            if (&q != &pl && q.body == pl.body && -q.distance(xg) < depth) return false;
-        return true;
-    }
-
     void mirror_one(const Vec<Dim>& x, const Vec<Dim>& v, Index i, Ghosts<Dim>& out) const {
-        // Nearest plane in reach on each axis.
-        std::array<const MirrorPlane<Dim>*, Dim> near{};
-        std::array<Real, Dim> dist;
-        int k = 0;
-        for (const MirrorPlane<Dim>& pl : planes) {
-            const Real d = pl.distance(x);
-            if (d < 0.0 || d >= reach || !pl.covers(x)) continue;
-            if (near[pl.axis] == nullptr) ++k;
-            else if (d >= dist[pl.axis]) continue;
-            near[pl.axis] = &pl;
-            dist[pl.axis] = d;
-        }
-        if (k == 0) return;
-        std::array<const MirrorPlane<Dim>*, Dim> used{};
-        int n_used = 0;
-        for (int a = 0; a < Dim; ++a)
-            if (near[a]) used[n_used++] = near[a];
-        for (int subset = 1; subset < (1 << n_used); ++subset) {
-            Vec<Dim> xg = x;
-            bool kept = true;
-            Vec<Dim> vg = (velocity == GhostVelocity::opposite) ? Vec<Dim>(-v) : v;
-            Index body = -1;
-            std::uint8_t flipped = 0;
-            for (int s = 0; s < n_used; ++s) {
-                if (!(subset & (1 << s))) continue;
-                const MirrorPlane<Dim>& pl = *used[s];
-                xg[pl.axis] = 2.0 * pl.position - xg[pl.axis];
-                if (velocity == GhostVelocity::mirrored) vg[pl.axis] = -vg[pl.axis];
-                flipped |= static_cast<std::uint8_t>(1u << pl.axis);
-                if (body < 0) body = pl.body;
-            }
-            for (int s = 0; s < n_used; ++s)
-                if ((subset & (1 << s)) && used[s]->bounded && !nearest_face(*used[s], xg)) kept = false;
-            if (!kept) continue;
-            out.x.push_back(xg);
-            out.v.push_back(vg);
-            out.source.push_back(i);
-            out.body.push_back(body);
-            out.flipped.push_back(flipped);
-        }
+        for_each_mirror_image(planes.data(), static_cast<int>(planes.size()), reach, velocity, x, v,
+                              [&](const Vec<Dim>& xg, const Vec<Dim>& vg, Index body, std::uint8_t flipped) {
+                                  out.x.push_back(xg);
+                                  out.v.push_back(vg);
+                                  out.source.push_back(i);
+                                  out.body.push_back(body);
+                                  out.flipped.push_back(flipped);
+                              });
     }
 };
 

@@ -30,9 +30,9 @@ struct MirrorPlane {
     Index body;      // 0 the tank, k the k-th obstacle
 
     // Distance of x in front of the plane (negative behind it).
-    Real distance(const Vec<Dim>& x) const { return side * (x[axis] - position); }
+    SURGE_HD Real distance(const Vec<Dim>& x) const { return side * (x[axis] - position); }
 
-    bool covers(const Vec<Dim>& x) const {
+    SURGE_HD bool covers(const Vec<Dim>& x) const {
         if (!bounded) return true;
         for (int b = 0; b < Dim; ++b)
             if (b != axis && (x[b] < face.lo[b] || x[b] > face.hi[b])) return false;

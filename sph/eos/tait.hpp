@@ -43,6 +43,13 @@ struct TaitParams {
     bool negative_pressure;  // keep the Tait law's tension below rho0 (true: the paper's baseline)
 };
 
+// A density update's outcome: the free-surface flag, the density kept and its pressure.
+struct DensityUpdate {
+    bool free_surface;
+    Real rho;  // [kg/m^3]
+    Real p;    // [Pa]
+};
+
 struct Tait {
     TaitParams params;
     Real B;  // [Pa]
@@ -63,6 +70,12 @@ struct Tait {
         if (is_free_surface(rho)) return 0.0;
         const Real p = tait_pressure(rho);
         return (p < 0.0 && !params.negative_pressure) ? 0.0 : p;
+    }
+
+    // A continuity density rho becomes: flagged (rho0, p = 0) or kept, with its pressure.
+    SURGE_HD DensityUpdate update(Real rho) const {
+        const Real kept = free_surface_density(rho);
+        return {is_free_surface(rho), kept, pressure(kept)};
     }
 
     SURGE_HD Real elastic_energy(Real rho) const {

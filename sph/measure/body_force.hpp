@@ -23,6 +23,7 @@ struct BodyForce {
         const auto& f = sim.fluid();
         const auto& phys = sim.physics();
         const auto& src = sim.sources();
+        const SourceView<Dim> src_view = view_of(src);
         const auto& walls = sim.walls();
         const double support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         Vec<Dim> force = Vec<Dim>::Zero();
@@ -34,7 +35,7 @@ struct BodyForce {
                 if (src.body[j] != body) return;
                 const Vec<Dim> r_ij = f.x[i] - src.x[j];
                 const double r2 = r_ij.squaredNorm();
-                if (r2 < support2) phys.pair(acc, make_pair(phys, p_i, src, j, r_ij, r2));
+                if (r2 < support2) phys.pair(acc, make_pair(phys, p_i, src_view, j, r_ij, r2));
             });
             sim.wall_cells().for_each_candidate(f.x[i], [&](Index j) {
                 if (walls.body[j] != body) return;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/cell_ranges.hpp"
 
 namespace surge {
 
@@ -45,10 +46,11 @@ public:
             box_lo_[a] = n > 0 ? lo[a] : 0;
             box_dims_[a] = n > 0 ? hi[a] - lo[a] + 1 : 0;
         }
-        const Index n_cells = box_cell_count();
+        const CellRanges<Dim> box{grid_, box_lo_, box_dims_, nullptr};
+        const Index n_cells = box.box_cell_count();
         cell_of_.resize(n);
 #pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) cell_of_[i] = box_linear(coords_[i]);
+        for (Index i = 0; i < n; ++i) cell_of_[i] = box.box_linear(coords_[i]);
         order_.resize(n);
         cell_start_.assign(n_cells + 1, 0);
         const int chunks = std::min<Index>(omp_get_max_threads(), std::max<Index>(1, n / 4096));
@@ -103,56 +105,18 @@ public:
     const std::vector<Index>& order() const { return order_; }
     const std::vector<Index>& cell_start() const { return cell_start_; }
 
+    // The list as a neighbour loop reads it (valid until the next build()).
+    CellRanges<Dim> ranges() const { return {grid_, box_lo_, box_dims_, cell_start_.data()}; }
+
     // Calls f(k) for every sorted slot k in the cells within reach of x (k indexes data stored in order()).
     template <class F>
     void for_each_candidate(const Vec<Dim>& x, F&& f) const {
-        const auto c = grid_.coords(x);
-        std::array<Index, Dim> lo, hi;
-        for (int a = 0; a < Dim; ++a) {
-            // The grid's range clipped to the occupied box, in box coordinates (the cells outside are empty).
-            lo[a] = std::max(c[a] - grid_.reach, box_lo_[a]) - box_lo_[a];
-            hi[a] = std::min(c[a] + grid_.reach, box_lo_[a] + box_dims_[a] - 1) - box_lo_[a];
-            if (lo[a] > hi[a]) return;
-        }
-        if constexpr (Dim == 2) {
-            for (Index cy = lo[1]; cy <= hi[1]; ++cy) {
-                // Cells adjacent in x are adjacent in memory: one contiguous run per row.
-                const Index first = local_linear({lo[0], cy});
-                const Index last = local_linear({hi[0], cy});
-                for (Index k = cell_start_[first]; k < cell_start_[last + 1]; ++k) f(k);
-            }
-        } else {
-            for (Index cz = lo[2]; cz <= hi[2]; ++cz)
-                for (Index cy = lo[1]; cy <= hi[1]; ++cy) {
-                    const Index first = local_linear({lo[0], cy, cz});
-                    const Index last = local_linear({hi[0], cy, cz});
-                    for (Index k = cell_start_[first]; k < cell_start_[last + 1]; ++k) f(k);
-                }
-        }
+        ranges().for_each_candidate(x, f);
     }
 
 private:
     static Index chunk_begin(Index n, int chunks, int t) {
         return static_cast<Index>(static_cast<std::int64_t>(n) * t / chunks);
-    }
-
-    Index box_cell_count() const {
-        Index n = 1;
-        for (int a = 0; a < Dim; ++a) n *= box_dims_[a];
-        return n;
-    }
-
-    // Row-major in the box, as CellGrid::linear is in the grid.
-    Index local_linear(const std::array<Index, Dim>& c) const {
-        Index k = c[Dim - 1];
-        for (int a = Dim - 2; a >= 0; --a) k = k * box_dims_[a] + c[a];
-        return k;
-    }
-
-    Index box_linear(const std::array<Index, Dim>& c) const {
-        std::array<Index, Dim> local;
-        for (int a = 0; a < Dim; ++a) local[a] = c[a] - box_lo_[a];
-        return local_linear(local);
     }
 
     CellGrid<Dim> grid_{};

@@ -29,7 +29,7 @@ struct ShepardDensityFilter {
     SURGE_HD Real density(const Kernel& kernel, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb) const {
         const Vec<Dim>& x_i = i.x;
         const Real support2 = kernel.support_radius() * kernel.support_radius();
-        const SourceBlock<Dim>& s = nb.sources;
+        const SourceView<Dim>& s = nb.sources;
         Real sum_rho = 0, sum_V = 0;
         nb.source_cells.for_each_candidate(x_i, [&](Index j) {
             if (s.body[j] >= 0) return;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "boundaries/wall_geometry.hpp"
+#include "core/device.hpp"
 
 namespace surge {
 
@@ -20,14 +21,14 @@ struct EscapeParams {
 
 // True when x is deeper than `tolerance` inside the box.
 template <int Dim>
-bool deep_inside(const Vec<Dim>& x, const Box<Dim>& b, double tolerance) {
+SURGE_HD bool deep_inside(const Vec<Dim>& x, const Box<Dim>& b, double tolerance) {
     for (int a = 0; a < Dim; ++a)
         if (x[a] <= b.lo[a] + tolerance || x[a] >= b.hi[a] - tolerance) return false;
     return true;
 }
 
 template <int Dim>
-Whereabouts whereabouts(const Vec<Dim>& x, const Box<Dim>& tank, const EscapeParams& p) {
+SURGE_HD Whereabouts whereabouts(const Vec<Dim>& x, const Box<Dim>& tank, const EscapeParams& p) {
     constexpr int up = Dim - 1;
     if (!std::isfinite(x.sum())) return Whereabouts::through_wall;
     bool beside = false;  // outside the tank's footprint
@@ -38,5 +39,35 @@ Whereabouts whereabouts(const Vec<Dim>& x, const Box<Dim>& tank, const EscapePar
     if (beside && !above) return Whereabouts::through_wall;
     return Whereabouts::inside;
 }
+
+// What the run loop's guard asks of every particle after a step, as one predicate the host and a
+// device evaluate alike: is it through a wall or an obstacle, gone over an open tank's walls, or
+// outside the density band around rho0?
+template <int Dim>
+struct ParticleGuard {
+    Box<Dim> tank;
+    EscapeParams escape;
+    const Box<Dim>* obstacles;  // n_obstacles boxes, in the memory of whoever evaluates
+    int n_obstacles;
+    double rho0;          // [kg/m^3]
+    double density_band;  // |rho / rho0 - 1| beyond this stops the run [-]
+
+    SURGE_HD Whereabouts where_is(const Vec<Dim>& x) const {
+        Whereabouts w = whereabouts(x, tank, escape);
+        for (int b = 0; b < n_obstacles; ++b)
+            if (deep_inside(x, obstacles[b], escape.tolerance)) w = Whereabouts::through_wall;
+        return w;
+    }
+
+    SURGE_HD bool out_of_band(double rho) const {
+        const double e = rho / rho0 - 1.0;
+        return (e < 0 ? -e : e) > density_band;
+    }
+
+    // The particle needs the guard's attention (a stop, or a removal).
+    SURGE_HD bool flagged(const Vec<Dim>& x, double rho) const {
+        return out_of_band(rho) || where_is(x) != Whereabouts::inside;
+    }
+};
 
 }  // namespace surge

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "interactions/pair.hpp"
 #include "solver/neighbourhood.hpp"
@@ -21,8 +22,13 @@ struct ParticleRef {
 // Particle i of f as its neighbour loop sees it; the solver and the body-force measurement share it,
 // so a measured force is made of exactly the interactions the solver applied.
 template <int Dim>
+SURGE_HD ParticleRef<Dim> particle_ref(const Vec<Dim>& x, const Vec<Dim>& v, Real rho, Real p) {
+    return {x, v, rho, p, p / (rho * rho)};
+}
+
+template <int Dim>
 SURGE_HD ParticleRef<Dim> particle_ref(const FluidParticles<Dim>& f, Index i) {
-    return {f.x[i], f.v[i], f.rho[i], f.p[i], f.p[i] / (f.rho[i] * f.rho[i])};
+    return particle_ref(f.x[i], f.v[i], f.rho[i], f.p[i]);
 }
 
 // What a pair reads of its neighbour j, in arithmetic T.
@@ -33,9 +39,9 @@ struct SourceOf {
     bool is_boundary;
 };
 
-template <int Dim>
-SURGE_HD SourceOf<Dim> source_of(const SourceBlock<Dim>& s, Index j) {
-    return {s.v[j], s.m[j], s.rho[j], s.p[j], s.p_rho2[j], s.body[j] >= 0};
+template <class T = Real, int Dim>
+SURGE_HD SourceOf<Dim, T> source_of(const SourceView<Dim>& s, Index j) {
+    return {in_arithmetic<T>(s.v[j]), T(s.m[j]), T(s.rho[j]), T(s.p[j]), T(s.p_rho2[j]), s.body[j] >= 0};
 }
 
 // The pair (i, j) in arithmetic T, from r_ij and r2 = |r_ij|^2 < support^2.
@@ -63,37 +69,58 @@ SURGE_HD Pair<Dim, T> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i,
 }
 
 template <class PhysicsT, int Dim = PhysicsT::dim>
-SURGE_HD Pair<Dim> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, const SourceBlock<Dim>& s,
+SURGE_HD Pair<Dim> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, const SourceView<Dim>& s,
                              Index j, const Vec<Dim>& r_ij, Real r2) {
     return make_pair(phys, i, source_of(s, j), r_ij, r2);
+}
+
+// Rates summed in arithmetic T, handed on in Real (for T = Real, the rates themselves).
+template <int Dim, class T>
+SURGE_HD FluidRates<Dim> in_real(const FluidRates<Dim, T>& r) {
+    if constexpr (std::is_same_v<T, Real>) {
+        return r;
+    } else {
+        FluidRates<Dim> out;
+        for (int a = 0; a < Dim; ++a) {
+            out.dv_dt[a] = Real(r.dv_dt[a]);
+            out.xsph_dv[a] = Real(r.xsph_dv[a]);
+        }
+        out.drho_dt = Real(r.drho_dt);
+        out.wall_stiffness = Real(r.wall_stiffness);
+        return out;
+    }
 }
 
 // What a rate pass computes: everything, or only d rho/dt and the XSPH drift (RatesOf::density).
 enum class RatesOf { all, density };
 
 // The Type I wall force and gravity, which every full rate pass adds after the kernel sums.
-template <class PhysicsT, int Dim = PhysicsT::dim>
-void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb,
-                           FluidRates<Dim>& acc) {
+template <class PhysicsT, class T, int Dim = PhysicsT::dim>
+SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb,
+                                    FluidRates<Dim, T>& acc) {
     nb.wall_cells.for_each_candidate(i.x, [&](Index j) {
-        const Vec<Dim> r_ij = i.x - nb.walls.x[j];
+        const Vec<Dim> r_ij = i.x - nb.wall_x[j];
         const Real r2 = r_ij.squaredNorm();
-        acc.dv_dt += phys.wall_force.acceleration(r_ij, r2);
-        acc.wall_stiffness = std::max(acc.wall_stiffness, phys.wall_force.stiffness(r2));
+        acc.dv_dt += in_arithmetic<T>(phys.wall_force.acceleration(r_ij, r2));
+        const T k = T(phys.wall_force.stiffness(r2));
+        acc.wall_stiffness = acc.wall_stiffness < k ? k : acc.wall_stiffness;  // std::max, on a device too
     });
-    acc.dv_dt += phys.gravity;
+    acc.dv_dt += in_arithmetic<T>(phys.gravity);
 }
 
-template <class PhysicsT, RatesOf What = RatesOf::all, int Dim = PhysicsT::dim>
-FluidRates<Dim> fluid_rates(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb) {
-    FluidRates<Dim> acc;
+// The loop body of every rate pass, in arithmetic T: positions and r_ij are formed in Real, so a pair's
+// geometry keeps its digits however far from the origin it is, and the pair terms then run in T.
+template <class PhysicsT, RatesOf What = RatesOf::all, class T = Real, int Dim = PhysicsT::dim>
+SURGE_HD FluidRates<Dim, T> fluid_rates(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb) {
+    FluidRates<Dim, T> acc;
     const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
     nb.source_cells.for_each_candidate(i.x, [&](Index j) {
         const Vec<Dim> r_ij = i.x - nb.sources.x[j];
         const Real r2 = r_ij.squaredNorm();
         if (r2 >= support2) return;
-        if constexpr (What == RatesOf::all) phys.pair(acc, make_pair(phys, i, nb.sources, j, r_ij, r2));
-        else phys.density_pair(acc, make_pair(phys, i, nb.sources, j, r_ij, r2));
+        const Pair<Dim, T> q = make_pair(phys, i, source_of<T>(nb.sources, j), in_arithmetic<T>(r_ij), T(r2));
+        if constexpr (What == RatesOf::all) phys.pair(acc, q);
+        else phys.density_pair(acc, q);
     });
     if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, i, nb, acc);
     return acc;

@@ -1,20 +1,45 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // What a fluid particle's neighbour loop reads: kernel-sum sources (fluid and ghosts) and Type I wall
-// particles, each stored in cell order with its cell list.
+// particles, each stored in cell order with its cell list. A view of plain pointers, so one loop body
+// reads the host's vectors and the device pipeline's arrays alike.
 #pragma once
 
 #include "boundaries/wall_geometry.hpp"
 #include "neighbours/cell_list.hpp"
+#include "neighbours/cell_ranges.hpp"
 #include "particles/fluid_particles.hpp"
 
 namespace surge {
 
+// The source block's fields (particles/fluid_particles.hpp), slot by slot.
+template <int Dim>
+struct SourceView {
+    const Vec<Dim>* x;
+    const Vec<Dim>* v;
+    const Real* rho;
+    const Real* p;
+    const Real* m;
+    const Real* p_rho2;
+    const Index* body;
+};
+
+template <int Dim>
+SourceView<Dim> view_of(const SourceBlock<Dim>& s) {
+    return {s.x.data(), s.v.data(), s.rho.data(), s.p.data(), s.m.data(), s.p_rho2.data(), s.body.data()};
+}
+
 template <int Dim>
 struct Neighbourhood {
-    const SourceBlock<Dim>& sources;
-    const CellList<Dim>& source_cells;
-    const WallParticles<Dim>& walls;  // sorted in wall_cells order
-    const CellList<Dim>& wall_cells;
+    SourceView<Dim> sources;
+    CellRanges<Dim> source_cells;
+    const Vec<Dim>* wall_x;  // sorted in wall_cells order
+    CellRanges<Dim> wall_cells;
 };
+
+template <int Dim>
+Neighbourhood<Dim> neighbourhood_of(const SourceBlock<Dim>& sources, const CellList<Dim>& source_cells,
+                                    const WallParticles<Dim>& walls, const CellList<Dim>& wall_cells) {
+    return {view_of(sources), source_cells.ranges(), walls.x.data(), wall_cells.ranges()};
+}
 
 }  // namespace surge

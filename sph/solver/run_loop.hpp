@@ -177,38 +177,28 @@ private:
         throw InstabilityError(s.str());
     }
 
-    // Where particle i is, obstacles included.
-    Whereabouts where_is(Index i) const {
-        const Vec<Dim>& x = sim_.fluid().x[i];
-        Whereabouts w = whereabouts(x, ctx_.tank, ctx_.escape);
-        for (const Box<Dim>& b : ctx_.obstacles)
-            if (deep_inside(x, b, ctx_.escape.tolerance)) w = Whereabouts::through_wall;
-        return w;
-    }
-
-    bool out_of_band(Index i) const {
-        return std::abs(sim_.fluid().rho[i] / ctx_.diagnostics.rho0() - 1.0) > ctx_.density_band;
+    ParticleGuard<Dim> guard() const {
+        return {ctx_.tank, ctx_.escape, ctx_.obstacles.data(), static_cast<int>(ctx_.obstacles.size()),
+                ctx_.diagnostics.rho0(), ctx_.density_band};
     }
 
     // Stops on a particle through a wall or with a density outside the band; removes splashes that
     // left an open tank, and says so. A parallel pass first asks whether any particle needs it; nearly
     // every step none does, and the serial pass that names them is skipped.
     void check_particles() {
+        const ParticleGuard<Dim> g = guard();
+        if (sim_.count_flagged(g) == 0) return;
         const auto& f = sim_.fluid();
-        long flagged = 0;
-#pragma omp parallel for schedule(static) reduction(+ : flagged)
-        for (Index i = 0; i < f.size(); ++i) flagged += out_of_band(i) || where_is(i) != Whereabouts::inside;
-        if (flagged == 0) return;
         std::vector<char> keep(f.size(), 1);
         long escaped = 0, crossed = 0, dense = 0;
         std::ostringstream where, density;
         where.precision(4);
         density.precision(4);
         for (Index i = 0; i < f.size(); ++i) {
-            if (out_of_band(i) && dense++ < 5)
+            if (g.out_of_band(f.rho[i]) && dense++ < 5)
                 density << "\n    particle id " << f.id[i] << " at (" << f.x[i].transpose() << ") m, rho = " << f.rho[i]
                         << " kg/m^3";
-            const Whereabouts w = where_is(i);
+            const Whereabouts w = g.where_is(f.x[i]);
             if (w == Whereabouts::inside) continue;
             if (w == Whereabouts::escaped) {
                 keep[i] = 0;

@@ -31,9 +31,11 @@
 
 #include "boundaries/mirror_ghosts.hpp"
 #include "boundaries/wall_pressure_adami.hpp"
+#include "integrate/kick_drift.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
 #include "solver/density_reinitialisation.hpp"
+#include "solver/escape_check.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/phase_times.hpp"
@@ -111,13 +113,27 @@ public:
     void archive(A& a) {
         a(time_, steps_, fresh_, bounds_, fluid_);
         if (fresh_) a(rates_n_);
-        if constexpr (A::reading) {
-            fluid_cells_.build(grid_, fluid_.x);
-            if (fresh_) {
-                make_ghosts(fluid_);
-                gather_sources(fluid_);
-            }
-        }
+        if constexpr (A::reading) rebuild_neighbours();
+    }
+
+    // Takes a state computed elsewhere (the device pipeline), in cell order, with the rates of that
+    // state, and rebuilds what measurements read of it, as a checkpoint's state is rebuilt.
+    void adopt(FluidParticles<Dim> f, std::vector<FluidRates<Dim>> rates, Real t, long steps, const TimeStepBounds& b) {
+        fluid_ = std::move(f);
+        rates_n_ = std::move(rates);
+        time_ = t;
+        steps_ = steps;
+        bounds_ = b;
+        fresh_ = true;
+        rebuild_neighbours();
+    }
+
+    // How many particles the run loop's guard must look at (solver/escape_check.hpp).
+    long count_flagged(const ParticleGuard<Dim>& g) const {
+        long flagged = 0;
+#pragma omp parallel for schedule(static) reduction(+ : flagged)
+        for (Index i = 0; i < fluid_.size(); ++i) flagged += g.flagged(fluid_.x[i], fluid_.rho[i]);
+        return flagged;
     }
 
     const PhysicsT& physics() const { return phys_; }
@@ -141,7 +157,22 @@ public:
     PhaseTimes& phase_times() { return times_; }
     const std::vector<SolidBody<Dim>>& bodies() const { return bodies_; }
 
+    const TimeStepLimits& limits() const { return limits_; }
+    const GhostMaker<Dim>& ghost_maker() const { return ghost_maker_; }
+    TimeScheme scheme() const { return scheme_; }
+    bool has_density_filter() const { return density_filter_.has_value(); }
+
 private:
+    // The fluid's cell list from its positions (already in cell order), and, for a fresh state, its
+    // ghosts and sources.
+    void rebuild_neighbours() {
+        fluid_cells_.build(grid_, fluid_.x);
+        if (fresh_) {
+            make_ghosts(fluid_);
+            gather_sources(fluid_);
+        }
+    }
+
     void predictor_corrector_step(Real dt) {
         half_ = fluid_;
         advance(fluid_, fluid_, rates_n_, 0.5 * dt, half_);
@@ -182,7 +213,7 @@ private:
         make_ghosts(fluid_);
         gather_sources(fluid_);
         const auto timed = times_.time(Phase::filter);
-        const Neighbourhood<Dim> nb{sources_, source_cells_, walls_, wall_cells_};
+        const Neighbourhood<Dim> nb = neighbourhood_of(sources_, source_cells_, walls_, wall_cells_);
         const Index n = fluid_.size();
         filtered_rho_.resize(n);
         const ShepardDensityFilter& filter = *density_filter_;
@@ -198,7 +229,7 @@ private:
         const auto timed = times_.time(Phase::integrate);
         const Index n = f.size();
 #pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) f.v[i] += dt * rates[i].dv_dt;
+        for (Index i = 0; i < n; ++i) f.v[i] = kicked(f.v[i], rates[i].dv_dt, dt);
     }
 
     // out.x = base.x + dt (at.v + XSPH), out.rho = base.rho + dt D: positions and density move
@@ -209,15 +240,16 @@ private:
         const Index n = base.size();
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
-            out.x[i] = base.x[i] + dt * (at.v[i] + rates[i].xsph_dv);
-            update_density(out, i, base.rho[i] + dt * rates[i].drho_dt);
+            out.x[i] = drifted(base.x[i], at.v[i], rates[i].xsph_dv, dt);
+            update_density(out, i, drifted_density(base.rho[i], rates[i].drho_dt, dt));
         }
     }
 
     void update_density(FluidParticles<Dim>& f, Index i, Real rho) const {
-        f.free_surface[i] = phys_.eos.is_free_surface(rho);
-        f.rho[i] = phys_.eos.free_surface_density(rho);
-        f.p[i] = phys_.eos.pressure(f.rho[i]);
+        const DensityUpdate u = phys_.eos.update(rho);
+        f.free_surface[i] = u.free_surface;
+        f.rho[i] = u.rho;
+        f.p[i] = u.p;
     }
 
     // Rates of every fluid particle of state f (What = density: d rho/dt and XSPH only).
@@ -226,7 +258,7 @@ private:
         make_ghosts(f);
         gather_sources(f);
         const auto timed = times_.time(Phase::pairs);
-        const Neighbourhood<Dim> nb{sources_, source_cells_, walls_, wall_cells_};
+        const Neighbourhood<Dim> nb = neighbourhood_of(sources_, source_cells_, walls_, wall_cells_);
         const Index n = f.size();
         rates.resize(n);
         const PhysicsT& phys = phys_;
@@ -319,7 +351,7 @@ private:
         drift(base, at, rates, dt, out);
         const Index n = base.size();
 #pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) out.v[i] = base.v[i] + dt * rates[i].dv_dt;
+        for (Index i = 0; i < n; ++i) out.v[i] = kicked(base.v[i], rates[i].dv_dt, dt);
     }
 
     void update_pressure(FluidParticles<Dim>& f) const {
