@@ -31,7 +31,6 @@
 
 #include "boundaries/mirror_ghosts.hpp"
 #include "boundaries/wall_pressure_adami.hpp"
-#include "integrate/kick_drift.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
 #include "solver/density_reinitialisation.hpp"
@@ -39,6 +38,8 @@
 #include "solver/fluid_rates.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/phase_times.hpp"
+#include "solver/source_assembly.hpp"
+#include "solver/state_updates.hpp"
 
 namespace surge {
 
@@ -63,7 +64,7 @@ public:
         }
         walls_ = std::move(sorted);
         wall_cells_.build(grid_, walls_.x);
-        update_pressure(fluid_);
+        for (Index i = 0; i < fluid_.size(); ++i) fluid_.p[i] = phys_.eos.pressure(fluid_.rho[i]);
         sort_fluid();
     }
 
@@ -143,16 +144,17 @@ public:
     // Adami wall dummies (empty without) and the source-block slot of dummy w, where its pressure and
     // density of the last source refresh are.
     const WallParticles<Dim>& dummies() const { return dummies_; }
-    Index dummy_slot(Index w) const { return dummy_slot_[w]; }
+    Index dummy_slot(Index w) const { return sources_.dummy_slot(w); }
     const CellGrid<Dim>& grid() const { return grid_; }
     const TimeStepBounds& last_bounds() const { return bounds_; }
     Real time() const { return time_; }
     long steps() const { return steps_; }
+    bool fresh() const { return fresh_; }  // rates(), sources() and ghosts belong to the current state
     Index ghost_count() const { return ghosts_.size(); }
     // Rates, ghosts and sources of the current state (valid after refresh()).
     const std::vector<FluidRates<Dim>>& rates() const { return rates_n_; }
-    const SourceBlock<Dim>& sources() const { return sources_; }
-    const CellList<Dim>& source_cells() const { return source_cells_; }
+    const SourceBlock<Dim>& sources() const { return sources_.block(); }
+    const CellList<Dim>& source_cells() const { return sources_.cells(); }
     const CellList<Dim>& wall_cells() const { return wall_cells_; }
     PhaseTimes& phase_times() { return times_; }
     const std::vector<SolidBody<Dim>>& bodies() const { return bodies_; }
@@ -175,9 +177,15 @@ private:
 
     void predictor_corrector_step(Real dt) {
         half_ = fluid_;
-        advance(fluid_, fluid_, rates_n_, 0.5 * dt, half_);
+        {
+            const auto timed = times_.time(Phase::integrate);
+            advance(phys_.eos, fluid_, fluid_, rates_n_, 0.5 * dt, half_);
+        }
         evaluate(half_, rates_half_);
-        advance(fluid_, half_, rates_half_, dt, fluid_);
+        {
+            const auto timed = times_.time(Phase::integrate);
+            advance(phys_.eos, fluid_, half_, rates_half_, dt, fluid_);
+        }
         sort_fluid();
         if (filter_due()) reinitialise_density();
         fresh_ = false;
@@ -185,15 +193,24 @@ private:
 
     void verlet_step(Real dt) {
         half_ = fluid_;
-        kick(half_, rates_n_, 0.5 * dt);
-        drift(fluid_, half_, rates_n_, 0.5 * dt, half_);
+        {
+            const auto timed = times_.time(Phase::integrate);
+            kick(half_, rates_n_, 0.5 * dt);
+            drift(phys_.eos, fluid_, half_, rates_n_, 0.5 * dt, half_);
+        }
         evaluate<RatesOf::density>(half_, rates_half_);  // the drift below reads no more
-        drift(fluid_, half_, rates_half_, dt, fluid_);
-        fluid_.v = half_.v;
+        {
+            const auto timed = times_.time(Phase::integrate);
+            drift(phys_.eos, fluid_, half_, rates_half_, dt, fluid_);
+            fluid_.v = half_.v;
+        }
         sort_fluid();
         if (filter_due()) reinitialise_density();
         evaluate(fluid_, rates_n_);  // a^{n+1}: the next step's first kick reuses it
-        kick(fluid_, rates_n_, 0.5 * dt);
+        {
+            const auto timed = times_.time(Phase::integrate);
+            kick(fluid_, rates_n_, 0.5 * dt);
+        }
         // Measurements read the sources: give them (and the ghosts) v^{n+1}. The positions have not
         // moved since evaluate(), so the ghosts and the cell order stand; only velocities change.
         {
@@ -213,7 +230,7 @@ private:
         make_ghosts(fluid_);
         gather_sources(fluid_);
         const auto timed = times_.time(Phase::filter);
-        const Neighbourhood<Dim> nb = neighbourhood_of(sources_, source_cells_, walls_, wall_cells_);
+        const Neighbourhood<Dim> nb = neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_);
         const Index n = fluid_.size();
         filtered_rho_.resize(n);
         const ShepardDensityFilter& filter = *density_filter_;
@@ -221,35 +238,7 @@ private:
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) filtered_rho_[i] = filter.density(kernel, particle_ref(fluid_, i), nb);
 #pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) update_density(fluid_, i, filtered_rho_[i]);
-    }
-
-    // f.v += dt a
-    void kick(FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& rates, Real dt) {
-        const auto timed = times_.time(Phase::integrate);
-        const Index n = f.size();
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) f.v[i] = kicked(f.v[i], rates[i].dv_dt, dt);
-    }
-
-    // out.x = base.x + dt (at.v + XSPH), out.rho = base.rho + dt D: positions and density move
-    // together with at's velocity. out may be base.
-    void drift(const FluidParticles<Dim>& base, const FluidParticles<Dim>& at,
-               const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) {
-        const auto timed = times_.time(Phase::integrate);
-        const Index n = base.size();
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            out.x[i] = drifted(base.x[i], at.v[i], rates[i].xsph_dv, dt);
-            update_density(out, i, drifted_density(base.rho[i], rates[i].drho_dt, dt));
-        }
-    }
-
-    void update_density(FluidParticles<Dim>& f, Index i, Real rho) const {
-        const DensityUpdate u = phys_.eos.update(rho);
-        f.free_surface[i] = u.free_surface;
-        f.rho[i] = u.rho;
-        f.p[i] = u.p;
+        for (Index i = 0; i < n; ++i) set_density(phys_.eos, fluid_, i, filtered_rho_[i]);
     }
 
     // Rates of every fluid particle of state f (What = density: d rho/dt and XSPH only).
@@ -258,7 +247,7 @@ private:
         make_ghosts(f);
         gather_sources(f);
         const auto timed = times_.time(Phase::pairs);
-        const Neighbourhood<Dim> nb = neighbourhood_of(sources_, source_cells_, walls_, wall_cells_);
+        const Neighbourhood<Dim> nb = neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_);
         const Index n = f.size();
         rates.resize(n);
         const PhysicsT& phys = phys_;
@@ -274,99 +263,20 @@ private:
     // Fluid, ghosts and wall dummies, copied in cell order into the source block.
     void gather_sources(const FluidParticles<Dim>& f) {
         const auto timed = times_.time(Phase::sources);
-        const Index nf = f.size(), ng = ghosts_.size();
-        const Index n = nf + ng + static_cast<Index>(dummies_.x.size());
-        all_x_.resize(n);
-        std::copy(f.x.begin(), f.x.end(), all_x_.begin());
-        std::copy(ghosts_.x.begin(), ghosts_.x.end(), all_x_.begin() + nf);
-        std::copy(dummies_.x.begin(), dummies_.x.end(), all_x_.begin() + nf + ng);
-        source_cells_.build(grid_, all_x_);
-        dummy_slot_.resize(dummies_.x.size());
-        const auto& order = source_cells_.order();
-#pragma omp parallel for schedule(static)
-        for (Index k = 0; k < n; ++k)
-            if (order[k] >= nf + ng) dummy_slot_[order[k] - nf - ng] = k;
-        copy_source_fields(f);
+        sources_.gather(grid_, f, ghosts_, dummies_);
+        dummy_pressure();
     }
 
-    // The source block's fields from f, the ghosts and the dummies, in the order source_cells_ already
-    // holds; the dummies' pressure is extrapolated from the fluid just copied.
+    // The source block's fields from f, in the order the last gather_sources() found.
     void copy_source_fields(const FluidParticles<Dim>& f) {
-        const Index nf = f.size(), ng = ghosts_.size();
-        const Index n = nf + ng + static_cast<Index>(dummies_.x.size());
-        sources_.resize(n);
-        const auto& order = source_cells_.order();
-#pragma omp parallel for schedule(static)
-        for (Index k = 0; k < n; ++k) {
-            const Index s = order[k];
-            if (s >= nf + ng) {
-                sources_.x[k] = all_x_[s];
-                sources_.v[k] = Vec<Dim>::Zero();
-                sources_.body[k] = dummies_.body[s - nf - ng];
-                continue;  // rho, p, m: extrapolate_wall_pressure()
-            }
-            const bool ghost = s >= nf;
-            const Index i = ghost ? ghosts_.source[s - nf] : s;
-            sources_.x[k] = all_x_[s];
-            sources_.v[k] = ghost ? ghosts_.v[s - nf] : f.v[i];
-            sources_.rho[k] = f.rho[i];
-            sources_.p[k] = f.p[i];
-            sources_.m[k] = f.m[i];
-            sources_.p_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
-            sources_.body[k] = ghost ? ghosts_.body[s - nf] : -1;
-        }
-        if (!dummies_.x.empty()) extrapolate_wall_pressure();
+        sources_.copy_fields(f, ghosts_, dummies_);
+        dummy_pressure();
     }
 
-    // Adami et al. 2012: each dummy's pressure from the fluid sources around it (boundaries/wall_pressure_adami.hpp).
-    void extrapolate_wall_pressure() {
+    void dummy_pressure() {
+        if (dummies_.x.empty()) return;
         const auto timed = times_.time(Phase::wall_pressure);
-        const Index nd = static_cast<Index>(dummies_.x.size());
-        const Real support2 = phys_.kernel.support_radius() * phys_.kernel.support_radius();
-        const auto& kernel = phys_.kernel;
-#pragma omp parallel for schedule(static)
-        for (Index w = 0; w < nd; ++w) {
-            typename WallPressureAdami2012<Dim>::Sums sums;
-            const Vec<Dim>& x_w = dummies_.x[w];
-            source_cells_.for_each_candidate(x_w, [&](Index j) {
-                if (sources_.body[j] >= 0) return;
-                const Vec<Dim> r_wf = x_w - sources_.x[j];
-                const Real r2 = r_wf.squaredNorm();
-                if (r2 < support2) WallPressureAdami2012<Dim>::add(sums, kernel.W(std::sqrt(r2)), sources_.p[j], sources_.rho[j], r_wf);
-            });
-            const Real p_w = wall_pressure_.pressure(sums);
-            const Real rho_w = phys_.eos.density(p_w);
-            const Index k = dummy_slot_[w];
-            sources_.p[k] = p_w;
-            sources_.rho[k] = rho_w;
-            sources_.m[k] = rho_w * dummy_volume_;
-            sources_.p_rho2[k] = p_w / (rho_w * rho_w);
-        }
-    }
-
-    // out = base + dt F, with F the rates evaluated at state `at`: positions move with at's velocity
-    // plus its XSPH correction. out may be base (each particle reads before it writes).
-    void advance(const FluidParticles<Dim>& base, const FluidParticles<Dim>& at,
-                 const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) {
-        drift(base, at, rates, dt, out);
-        const Index n = base.size();
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) out.v[i] = kicked(base.v[i], rates[i].dv_dt, dt);
-    }
-
-    void update_pressure(FluidParticles<Dim>& f) const {
-        for (Index i = 0; i < f.size(); ++i) f.p[i] = phys_.eos.pressure(f.rho[i]);
-    }
-
-    static StateExtremes extremes(const FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& r) {
-        Real v = 0, a = 0, k = 0;
-#pragma omp parallel for reduction(max : v, a, k)
-        for (Index i = 0; i < f.size(); ++i) {
-            v = std::max(v, f.v[i].norm());
-            a = std::max(a, r[i].dv_dt.norm());
-            k = std::max(k, r[i].wall_stiffness);
-        }
-        return {v, a, k};
+        sources_.extrapolate_wall_pressure(phys_.kernel, phys_.eos, wall_pressure_, dummies_, dummy_volume_);
     }
 
     TimeScheme scheme_;
@@ -379,18 +289,15 @@ private:
     WallParticles<Dim> dummies_;  // Adami wall dummies, fixed
     Real dummy_volume_;           // V_w [m^Dim]
     WallPressureAdami2012<Dim> wall_pressure_{};
-    std::vector<Index> dummy_slot_;  // source-block slot of each dummy
     GhostMaker<Dim> ghost_maker_;
     TimeStepLimits limits_;
     TimeStepBounds bounds_{};
     CellGrid<Dim> grid_{};
     CellList<Dim> fluid_cells_;
-    CellList<Dim> source_cells_;
     CellList<Dim> wall_cells_;
     Ghosts<Dim> ghosts_;
     std::vector<Ghosts<Dim>> ghost_parts_;  // per-chunk scratch of make_ghosts
-    SourceBlock<Dim> sources_;
-    std::vector<Vec<Dim>> all_x_;
+    SourceAssembly<Dim> sources_;
     std::vector<FluidRates<Dim>> rates_n_;
     std::vector<FluidRates<Dim>> rates_half_;
     std::vector<Real> filtered_rho_;

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The source block a rate pass reads: fluid, ghosts and Adami wall dummies, sorted into cell order with
+// their cell list, each slot holding what a pair reads of its neighbour (particles/fluid_particles.hpp);
+// the dummies' pressure extrapolated from the fluid around them (Adami, Hu & Adams 2012).
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "boundaries/mirror_ghosts.hpp"
+#include "boundaries/wall_pressure_adami.hpp"
+#include "eos/tait.hpp"
+#include "neighbours/cell_list.hpp"
+
+namespace surge {
+
+template <int Dim>
+class SourceAssembly {
+public:
+    // Sorts fluid f, ghosts g and dummies d into cell order and copies their fields (the dummies'
+    // pressure, density and mass are extrapolate_wall_pressure()'s).
+    void gather(const CellGrid<Dim>& grid, const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d) {
+        const Index nf = f.size(), ng = g.size();
+        const Index n = nf + ng + static_cast<Index>(d.x.size());
+        all_x_.resize(n);
+        std::copy(f.x.begin(), f.x.end(), all_x_.begin());
+        std::copy(g.x.begin(), g.x.end(), all_x_.begin() + nf);
+        std::copy(d.x.begin(), d.x.end(), all_x_.begin() + nf + ng);
+        cells_.build(grid, all_x_);
+        dummy_slot_.resize(d.x.size());
+        const auto& order = cells_.order();
+#pragma omp parallel for schedule(static)
+        for (Index k = 0; k < n; ++k)
+            if (order[k] >= nf + ng) dummy_slot_[order[k] - nf - ng] = k;
+        copy_fields(f, g, d);
+    }
+
+    // The fields again, in the order gather() found: the particles have not moved since.
+    void copy_fields(const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d) {
+        const Index nf = f.size(), ng = g.size();
+        const Index n = nf + ng + static_cast<Index>(d.x.size());
+        block_.resize(n);
+        const auto& order = cells_.order();
+#pragma omp parallel for schedule(static)
+        for (Index k = 0; k < n; ++k) {
+            const Index s = order[k];
+            if (s >= nf + ng) {
+                block_.x[k] = all_x_[s];
+                block_.v[k] = Vec<Dim>::Zero();
+                block_.body[k] = d.body[s - nf - ng];
+                continue;  // rho, p, m: extrapolate_wall_pressure()
+            }
+            const bool ghost = s >= nf;
+            const Index i = ghost ? g.source[s - nf] : s;
+            block_.x[k] = all_x_[s];
+            block_.v[k] = ghost ? g.v[s - nf] : f.v[i];
+            block_.rho[k] = f.rho[i];
+            block_.p[k] = f.p[i];
+            block_.m[k] = f.m[i];
+            block_.p_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
+            block_.body[k] = ghost ? g.body[s - nf] : -1;
+        }
+    }
+
+    // Each dummy's pressure from the fluid sources around it (boundaries/wall_pressure_adami.hpp), its
+    // density from the equation of state and its mass from its volume V_w [m^Dim].
+    template <class Kernel>
+    void extrapolate_wall_pressure(const Kernel& kernel, const Tait& eos, const WallPressureAdami2012<Dim>& wall_pressure,
+                                   const WallParticles<Dim>& d, Real V_w) {
+        const Index nd = static_cast<Index>(d.x.size());
+        const Real support2 = kernel.support_radius() * kernel.support_radius();
+#pragma omp parallel for schedule(static)
+        for (Index w = 0; w < nd; ++w) {
+            typename WallPressureAdami2012<Dim>::Sums sums;
+            const Vec<Dim>& x_w = d.x[w];
+            cells_.for_each_candidate(x_w, [&](Index j) {
+                if (block_.body[j] >= 0) return;
+                const Vec<Dim> r_wf = x_w - block_.x[j];
+                const Real r2 = r_wf.squaredNorm();
+                if (r2 < support2) WallPressureAdami2012<Dim>::add(sums, kernel.W(std::sqrt(r2)), block_.p[j], block_.rho[j], r_wf);
+            });
+            const Real p_w = wall_pressure.pressure(sums);
+            const Real rho_w = eos.density(p_w);
+            const Index k = dummy_slot_[w];
+            block_.p[k] = p_w;
+            block_.rho[k] = rho_w;
+            block_.m[k] = rho_w * V_w;
+            block_.p_rho2[k] = p_w / (rho_w * rho_w);
+        }
+    }
+
+    const SourceBlock<Dim>& block() const { return block_; }
+    const CellList<Dim>& cells() const { return cells_; }
+    Index dummy_slot(Index w) const { return dummy_slot_[w]; }  // the block's slot of dummy w
+
+private:
+    SourceBlock<Dim> block_;
+    CellList<Dim> cells_;
+    std::vector<Vec<Dim>> all_x_;    // fluid, ghosts, dummies: the order before sorting
+    std::vector<Index> dummy_slot_;
+};
+
+}  // namespace surge

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The updates of a whole fluid state that the time schemes are made of (solver/simulation.hpp), each a
+// parallel loop over the particles of integrate/kick_drift.hpp's per-particle equations; and the
+// extremes the time step is bounded by.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "eos/tait.hpp"
+#include "integrate/kick_drift.hpp"
+#include "integrate/time_step.hpp"
+#include "interactions/pair.hpp"
+#include "particles/fluid_particles.hpp"
+
+namespace surge {
+
+// rho of particle i becomes rho (the free-surface rule applied), with its pressure.
+template <int Dim>
+void set_density(const Tait& eos, FluidParticles<Dim>& f, Index i, Real rho) {
+    const DensityUpdate u = eos.update(rho);
+    f.free_surface[i] = u.free_surface;
+    f.rho[i] = u.rho;
+    f.p[i] = u.p;
+}
+
+// f.v += dt a
+template <int Dim>
+void kick(FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& rates, Real dt) {
+    const Index n = f.size();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) f.v[i] = kicked(f.v[i], rates[i].dv_dt, dt);
+}
+
+// out.x = base.x + dt (at.v + XSPH), out.rho = base.rho + dt D: positions and density move together
+// with at's velocity. out may be base.
+template <int Dim>
+void drift(const Tait& eos, const FluidParticles<Dim>& base, const FluidParticles<Dim>& at,
+           const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) {
+    const Index n = base.size();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+        out.x[i] = drifted(base.x[i], at.v[i], rates[i].xsph_dv, dt);
+        set_density(eos, out, i, drifted_density(base.rho[i], rates[i].drho_dt, dt));
+    }
+}
+
+// out = base + dt F, with F the rates evaluated at state `at`: positions move with at's velocity plus
+// its XSPH correction. out may be base (each particle reads before it writes).
+template <int Dim>
+void advance(const Tait& eos, const FluidParticles<Dim>& base, const FluidParticles<Dim>& at,
+             const std::vector<FluidRates<Dim>>& rates, Real dt, FluidParticles<Dim>& out) {
+    drift(eos, base, at, rates, dt, out);
+    const Index n = base.size();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) out.v[i] = kicked(base.v[i], rates[i].dv_dt, dt);
+}
+
+template <int Dim>
+StateExtremes extremes(const FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& r) {
+    Real v = 0, a = 0, k = 0;
+#pragma omp parallel for reduction(max : v, a, k)
+    for (Index i = 0; i < f.size(); ++i) {
+        v = std::max(v, f.v[i].norm());
+        a = std::max(a, r[i].dv_dt.norm());
+        k = std::max(k, r[i].wall_stiffness);
+    }
+    return {v, a, k};
+}
+
+}  // namespace surge
