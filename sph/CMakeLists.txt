@@ -4,6 +4,7 @@ configure_file(core/surge_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/s
 add_library(surge_sph
   boundaries/dummy_particles.cpp
   boundaries/wall_geometry.cpp
+  device/device_physics.cpp
   io/build_id.cpp
   io/checkpoint.cpp
   io/csv_series.cpp
@@ -16,11 +17,23 @@ add_library(surge_sph
   solver/initial_state.cpp
   solver/resource_check.cpp
   solver/resume.cpp
+  solver/run_on_device.cpp
   solver/run_scene.cpp
   solver/run_scene_2d.cpp
   solver/run_scene_3d.cpp
   solver/startup_checks.cpp
 )
+# The device pipeline for CUDA (issue 14), or the file that says this build has none.
+if(SURGE_CUDA)
+  target_sources(surge_sph PRIVATE device/make_cuda_pipeline.cu)
+  target_compile_definitions(surge_sph PUBLIC SURGE_CUDA=1)
+  # nvcc passes the OpenMP flag on to the host compiler for the host code it includes.
+  target_compile_options(surge_sph PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr
+    -diag-suppress=20012 -Xcompiler=-fopenmp>)
+  target_link_libraries(surge_sph PUBLIC CUDA::cudart)
+else()
+  target_sources(surge_sph PRIVATE device/cuda_unavailable.cpp)
+endif()
 target_include_directories(surge_sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # -Wno-restrict: GCC 12 reports a false overlap in std::string concatenation (GCC bug 105329).
 target_compile_options(surge_sph PUBLIC -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

@@ -17,6 +17,7 @@ add_executable(surge_tests
   test_stability.cpp
   test_modern_options.cpp
   test_checkpoint_resume.cpp
+  test_device_pipeline.cpp
   test_bad_input.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -49,14 +50,17 @@ add_test(NAME cli_signals_and_exit_codes
           ${CMAKE_CURRENT_BINARY_DIR}/output/cli_signals)
 set_tests_properties(cli_signals_and_exit_codes PROPERTIES TIMEOUT 300)
 
-# The pair terms compiled for the device against the host (tests/cuda/test_device_pairs.cu); it skips
-# without a GPU. --expt-relaxed-constexpr: Eigen's constexpr helpers in device code; 20012: Eigen's
-# defaulted functions carry __host__ __device__, which nvcc ignores and warns about.
+# The CUDA sources against the host (tests/cuda/): the pair terms compiled for the device
+# (test_device_pairs.cu), and the CUDA backend's primitives with the cell list and ghosts built on them
+# (test_device_primitives.cu); they skip without a GPU. --expt-relaxed-constexpr: Eigen's and
+# std::array's constexpr functions in device code; 20012: Eigen's defaulted functions carry
+# __host__ __device__, which nvcc ignores and warns about.
 if(SURGE_CUDA)
-  add_executable(surge_cuda_tests cuda/test_device_pairs.cu)
+  add_executable(surge_cuda_tests cuda/test_device_pairs.cu cuda/test_device_primitives.cu)
   target_include_directories(surge_cuda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sph)
-  target_link_libraries(surge_cuda_tests PRIVATE Eigen3::Eigen GTest::gtest_main CUDA::cudart)
-  target_compile_options(surge_cuda_tests PRIVATE --expt-relaxed-constexpr -diag-suppress=20012)
-  add_test(NAME cuda_device_pairs COMMAND surge_cuda_tests)
-  set_tests_properties(cuda_device_pairs PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  target_link_libraries(surge_cuda_tests PRIVATE surge_sph GTest::gtest_main CUDA::cudart)
+  target_compile_options(surge_cuda_tests PRIVATE --extended-lambda --expt-relaxed-constexpr -diag-suppress=20012
+    -Xcompiler=-fopenmp)
+  add_test(NAME cuda_device COMMAND surge_cuda_tests)
+  set_tests_properties(cuda_device PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endif()

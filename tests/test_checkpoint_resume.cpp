@@ -12,21 +12,14 @@
 #include "scene/scene.hpp"
 #include "solver/run_scene.hpp"
 #include "support/paths.hpp"
+#include "support/run_files.hpp"
 #include "support/vtp.hpp"
 
 namespace surge {
 namespace {
 
-std::string read_file(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::map<std::string, std::string> measurements(const std::filesystem::path& out) {
-    std::map<std::string, std::string> m;
-    for (const auto& e : std::filesystem::directory_iterator(out / "measurements")) m[e.path().filename()] = read_file(e.path());
-    return m;
-}
+using test::measurements;
+using test::read_file;
 
 RunOptions options(const std::string& name, int checkpoint_every = 10) {
     RunOptions o;
@@ -55,18 +48,10 @@ void run_interrupted(const Scene& s, RunOptions o, long steps) {
     EXPECT_NE(read_file(o.output / "run.json").find("\"status\": \"interrupted\""), std::string::npos);
 }
 
-struct ResumeCase {
-    const char* name;
-    const char* scene;
-    std::vector<std::string> overrides;
-};
-
-void PrintTo(const ResumeCase& c, std::ostream* os) { *os << c.name; }
-
-class Resume : public ::testing::TestWithParam<ResumeCase> {};
+class Resume : public ::testing::TestWithParam<test::SceneCase> {};
 
 TEST_P(Resume, InterruptedTwiceAndResumedWritesTheUninterruptedMeasurements) {
-    const ResumeCase& c = GetParam();
+    const test::SceneCase& c = GetParam();
     const Scene s = read_scene(test::source(c.scene), c.overrides);
     RunOptions whole = options(std::string("resume_whole_") + c.name);
     run_scene(s, whole);
@@ -84,13 +69,13 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, Resume,
     ::testing::Values(
         // predictor-corrector, Lennard-Jones walls and ghosts
-        ResumeCase{"plain_pc", "tests/scenes/plain_dam_break_2d.toml", {"end_time=0.08"}},
+        test::SceneCase{"plain_pc", "tests/scenes/plain_dam_break_2d.toml", {"end_time=0.08"}},
         // Verlet (its saved a^{n+1}), obstacle, pressure and force sensors
-        ResumeCase{"default_verlet", "scenes/dam_break_obstacle_2d.toml", {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01"}},
+        test::SceneCase{"default_verlet", "scenes/dam_break_obstacle_2d.toml", {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01"}},
         // Adami walls (dummies rebuilt from the checkpoint), Fourtakas diffusion, a Shepard filter every 7 steps
-        ResumeCase{"modern_shepard", "scenes/dam_break_obstacle_2d_modern.toml",
+        test::SceneCase{"modern_shepard", "scenes/dam_break_obstacle_2d_modern.toml",
                    {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "density_reinitialisation.every=7"}},
-        ResumeCase{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.1", "output_interval=0.01"}}),
+        test::SceneCase{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.1", "output_interval=0.01"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Resume, ContinuesACompletedShorterRunAndItsParticleSeries) {

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
     int threads = 0;
     int checkpoint_every = 10;
     std::vector<std::string> overrides;
+    surge::Device device = surge::Device::cpu;
+    surge::Precision precision = surge::Precision::fp64;
     run->add_option("scene", scene_file, "scene file (.toml), e.g. scenes/dam_break_obstacle_2d.toml")->required();
     run->add_option("-o,--output", output, "results folder (default: results/<scene name>)");
     run->add_flag("--overwrite", overwrite, "replace an earlier run's results in the output folder");
@@ -46,6 +48,17 @@ int main(int argc, char** argv) {
     run->add_flag("--force", force, "run even when the memory estimate exceeds the memory available");
     run->add_flag("--no-particles", no_particles, "write measurements only, no particle files");
     run->add_flag("--profile", profile, "print the wall time of each phase of the time loop at the end");
+    run->add_option("--device", device,
+                    "where the time steps run: cpu (the engine), cuda (the device pipeline on an NVIDIA GPU; "
+                    "baseline physics), host (the device pipeline on the CPU, to check it without a GPU; slow)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, surge::Device>{
+            {"cpu", surge::Device::cpu}, {"cuda", surge::Device::cuda}, {"host", surge::Device::host}}))
+        ->capture_default_str();
+    run->add_option("--precision", precision,
+                    "arithmetic of the device pipeline's pair terms: fp64, or fp32 (positions and state stay FP64)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, surge::Precision>{
+            {"fp64", surge::Precision::fp64}, {"fp32", surge::Precision::fp32}}))
+        ->capture_default_str();
 
     try {
         app.parse(argc, argv);
@@ -67,6 +80,8 @@ int main(int argc, char** argv) {
         opts.log = &std::cout;
         opts.profile = profile;
         opts.checkpoint_every = checkpoint_every;
+        opts.device = device;
+        opts.precision = precision;
         opts.build_id = surge::executable_build_id();
         opts.stop_signal = [&signals] { return signals.received(); };
         surge::run_scene(scene, opts);

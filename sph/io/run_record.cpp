@@ -49,6 +49,8 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& r) {
           << "  \"wall_s\": " << r.wall_s << ",\n"
           << "  \"particle_steps_per_s\": " << r.particle_steps_per_s << ",\n"
           << "  \"threads\": " << r.threads << ",\n"
+          << "  \"device\": " << quoted(r.device) << ",\n"
+          << "  \"precision\": " << quoted(r.precision) << ",\n"
           << "  \"peak_memory_kb\": " << r.peak_memory_kb << ",\n"
           << "  \"status\": " << quoted(r.status) << ",\n";
         if (!r.stop_reason.empty()) f << "  \"stop_reason\": " << quoted(r.stop_reason) << ",\n";

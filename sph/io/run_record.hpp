@@ -21,6 +21,8 @@ struct RunRecord {
     double wall_s = 0;
     double particle_steps_per_s = 0;
     int threads = 1;
+    std::string device = "cpu";      // where the steps ran: "cpu", "cuda" or "host" (the device pipeline on the CPU)
+    std::string precision = "fp64";  // the pair arithmetic
     long peak_memory_kb = 0;
     std::string status = "running";  // "running", "completed", "unstable" or "interrupted"
     std::string stop_reason;         // why it is unstable or interrupted

@@ -240,6 +240,8 @@ private:
         rec.wall_s = wall;
         rec.particle_steps_per_s = wall > 0 ? sim_.fluid().size() * double(rec.steps) / wall : 0;
         rec.threads = omp_get_max_threads();
+        rec.device = name_of(opts_.device);
+        rec.precision = name_of(opts_.precision);
         rec.peak_memory_kb = peak_memory_kb();
         rec.status = status;
         rec.stop_reason = reason;

@@ -4,6 +4,8 @@
 
 #include <optional>
 
+#include "core/error.hpp"
+#include "device/device_physics.hpp"
 #include "io/output_folder.hpp"
 #include "solver/resource_check.hpp"
 #include "solver/resume.hpp"
@@ -11,6 +13,7 @@
 namespace surge {
 
 RunSummary run_scene(const Scene& scene, const RunOptions& opts) {
+    if (const auto why = device_refusal(scene, opts)) throw InputError(*why);
     const ResourceEstimate need = check_resources(scene, opts.force);
     std::optional<Checkpoint> resume;
     if (opts.resume) resume = open_resume(scene, opts);

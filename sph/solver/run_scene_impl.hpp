@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <stdexcept>
 #include <variant>
 
 #include "interactions/artificial_viscosity.hpp"
@@ -16,6 +17,7 @@
 #include "solver/physics.hpp"
 #include "solver/resume.hpp"
 #include "solver/run_loop.hpp"
+#include "solver/run_on_device.hpp"
 #include "solver/run_scene.hpp"
 #include "solver/simulation.hpp"
 #include "solver/startup_checks.hpp"
@@ -104,6 +106,11 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts, Checkpoint* 
                               std::decay_t<decltype(x)>, std::decay_t<decltype(d)>>;
             P phys{k, v, a, x, d, eos, lj, gravity};
             Simulation<P> sim(phys, std::move(init), ghosts, limits, scene.time_stepping.scheme, density_filter);
+            if (opts.device != Device::cpu) {
+                // The device pipeline is compiled apart (solver/run_on_device.cpp), for its physics only.
+                if constexpr (on_device<P>) return run_on_device(std::move(sim), scene, opts, ctx, resume);
+                else throw std::logic_error("no device pipeline for this physics (device_refusal should have refused it)");
+            }
             if (resume) sim.archive(resume->body);
             return RunLoop<Simulation<P>>(sim, scene, opts, ctx, resume ? &resume->body : nullptr).run();
         },

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cuda/have_device.hpp"
 #include "pair_sample.hpp"
 
 namespace surge {
@@ -29,13 +30,7 @@ __global__ void pair_rates_kernel(PhysicsT phys, const PairSample<Dim>* samples,
         ASSERT_EQ(e, cudaSuccess) << #call << ": " << cudaGetErrorString(e);           \
     } while (0)
 
-bool have_device(std::string& why) {
-    int n = 0;
-    const cudaError_t e = cudaGetDeviceCount(&n);
-    if (e != cudaSuccess) why = cudaGetErrorString(e);
-    else if (n == 0) why = "no CUDA device";
-    return e == cudaSuccess && n > 0;
-}
+using test::have_device;
 
 template <class T, class PhysicsT, int Dim = PhysicsT::dim>
 void run_on_device(const PhysicsT& phys, const std::vector<PairSample<Dim>>& s, std::vector<FluidRates<Dim, T>>& out) {

@@ -1,0 +1,317 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The time step as a device runs it: flat arrays in device memory and one launch per phase, each a
+// loop over particles that calls the solver's own SURGE_HD functions (ghost images, cell coordinates,
+// fluid_rates with the pair terms, kick, drift, the Tait update). Backend supplies memory, launches,
+// a stable key sort, a scan and a reduction: CUDA with CUB (device/backend_cuda.cuh), or the CPU
+// (device/backend_host.hpp), where the same code is checked against Simulation to the bit.
+//
+// Per Verlet step, as Simulation::verlet_step:
+//   half.v = v + dt/2 a_n;  half.x, half.rho = x, rho + dt/2 (half.v + XSPH_n, D_n)
+//   ghosts(half) (device/device_ghosts.hpp);  sources = fluid + ghosts, sorted by cell
+//     (device/device_cell_list.hpp);  D_half, XSPH_half per particle
+//   x, rho = x, rho + dt (half.v + XSPH_half, D_half);  v = half.v;  fluid sorted by cell
+//   ghosts, sources, a_n+1 per particle;  v += dt/2 a_n+1
+// T is the arithmetic of the pair terms (double, or float with positions and r_ij formed in double).
+// Scenes with Adami wall dummies or a density filter are not run here (solver/run_on_device.hpp says so).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <utility>
+
+#include "device/device_cell_list.hpp"
+#include "device/device_ghosts.hpp"
+#include "device/lambda.hpp"
+#include "device/step_pipeline.hpp"
+#include "integrate/kick_drift.hpp"
+#include "solver/fluid_rates.hpp"
+#include "solver/simulation.hpp"
+
+namespace surge {
+
+template <class PhysicsT, class Backend, class T>
+class Pipeline final : public StepPipeline<PhysicsT::dim> {
+public:
+    static constexpr int Dim = PhysicsT::dim;
+    template <class U>
+    using Buf = typename Backend::template Buffer<U>;
+
+    // The fluid particles' fields, in device memory.
+    struct State {
+        Buf<Vec<Dim>> x, v;
+        Buf<Real> rho, p, m;
+        Buf<std::uint8_t> free_surface;
+        Buf<std::int64_t> id;
+    };
+    // What a rate pass reads of a state.
+    struct StateView {
+        const Vec<Dim>* x;
+        const Vec<Dim>* v;
+        const Real* rho;
+        const Real* p;
+        const Real* m;
+    };
+    // From a host simulation as built for the scene: its physics, grid, sorted walls and mirror planes.
+    explicit Pipeline(const Simulation<PhysicsT>& host)
+        : phys_(host.physics()), grid_(host.grid()), ghosts_(host.ghost_maker()) {
+        Backend::upload(wall_x_, host.walls().x);
+        Backend::upload(wall_cell_start_, host.wall_cells().cell_start());
+        wall_cells_ = host.wall_cells().ranges();
+        wall_cells_.cell_start = Backend::data(wall_cell_start_);
+    }
+
+    const char* backend() const override { return Backend::name; }
+    PhaseTimes& phase_times() override { return times_; }
+
+    void load(const FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>* rates) override {
+        n_ = f.size();
+        Backend::upload(s_.x, f.x);
+        Backend::upload(s_.v, f.v);
+        Backend::upload(s_.rho, f.rho);
+        Backend::upload(s_.p, f.p);
+        Backend::upload(s_.m, f.m);
+        Backend::upload(s_.free_surface, f.free_surface);
+        Backend::upload(s_.id, f.id);
+        fresh_ = rates != nullptr;
+        if (rates) Backend::upload(rates_n_, *rates);
+    }
+
+    void store(FluidParticles<Dim>& f, std::vector<FluidRates<Dim>>& rates) override {
+        refresh();
+        Backend::download(f.x, s_.x, n_);
+        Backend::download(f.v, s_.v, n_);
+        Backend::download(f.rho, s_.rho, n_);
+        Backend::download(f.p, s_.p, n_);
+        Backend::download(f.m, s_.m, n_);
+        Backend::download(f.free_surface, s_.free_surface, n_);
+        Backend::download(f.id, s_.id, n_);
+        Backend::download(rates, rates_n_, n_);
+    }
+
+    void refresh() override {
+        if (fresh_) return;
+        evaluate<RatesOf::all>(view(s_), rates_n_);
+        fresh_ = true;
+    }
+
+    StateExtremes extremes() override {
+        refresh();
+        const Vec<Dim>* v = Backend::data(s_.v);
+        const FluidRates<Dim>* r = Backend::data(rates_n_);
+        // max is exact in any order, so the device's tree gives the host's serial result.
+        return Backend::reduce(
+            n_, StateExtremes{},
+            SURGE_LAMBDA(Index i) { return StateExtremes{v[i].norm(), r[i].dv_dt.norm(), r[i].wall_stiffness}; },
+            SURGE_LAMBDA(const StateExtremes& a, const StateExtremes& b) {
+                return StateExtremes{a.speed < b.speed ? b.speed : a.speed, a.accel < b.accel ? b.accel : a.accel,
+                                     a.wall_stiffness < b.wall_stiffness ? b.wall_stiffness : a.wall_stiffness};
+            },
+            ws_);
+    }
+
+    long count_flagged(const ParticleGuard<Dim>& g) override {
+        // The run loop's obstacles do not change during a run: uploaded on the first call.
+        if (obstacles_.size() != static_cast<std::size_t>(g.n_obstacles))
+            Backend::upload(obstacles_, std::vector<Box<Dim>>(g.obstacles, g.obstacles + g.n_obstacles));
+        ParticleGuard<Dim> d = g;
+        d.obstacles = Backend::data(obstacles_);
+        const Vec<Dim>* x = Backend::data(s_.x);
+        const Real* rho = Backend::data(s_.rho);
+        return Backend::reduce(n_, 0L, SURGE_LAMBDA(Index i) { return long(d.flagged(x[i], rho[i])); },
+                               SURGE_LAMBDA(long a, long b) { return a + b; }, ws_);
+    }
+
+    void verlet_step(Real dt) override {
+        refresh();
+        resize(h_, n_);
+        {
+            const auto timed = phase(Phase::integrate);
+            const State& s = s_;
+            half_step(view(s), Backend::data(h_.x), Backend::data(h_.v), Backend::data(h_.rho), Backend::data(h_.p),
+                      Backend::data(h_.free_surface), Backend::data(rates_n_), 0.5 * dt);
+        }
+        StateView half = view(h_);
+        half.m = Backend::data(s_.m);
+        evaluate<RatesOf::density>(half, rates_half_);  // the drift below reads no more
+        {
+            const auto timed = phase(Phase::integrate);
+            full_drift(Backend::data(s_.x), Backend::data(s_.rho), Backend::data(s_.p), Backend::data(s_.free_surface),
+                       Backend::data(h_.v), Backend::data(rates_half_), dt);
+            std::swap(s_.v, h_.v);
+        }
+        sort_fluid();
+        evaluate<RatesOf::all>(view(s_), rates_n_);  // a^{n+1}: the next step's first kick reuses it
+        {
+            const auto timed = phase(Phase::integrate);
+            Vec<Dim>* v = Backend::data(s_.v);
+            const FluidRates<Dim>* r = Backend::data(rates_n_);
+            const Real half_dt = 0.5 * dt;
+            Backend::for_each(n_, SURGE_LAMBDA(Index i) { v[i] = kicked(v[i], r[i].dv_dt, half_dt); });
+        }
+        fresh_ = true;
+    }
+
+    // The phases below are public only because CUDA's extended lambdas may not live in private members.
+
+    // half.v = v + dt a;  half.x, half.rho = x, rho + dt (half.v + XSPH, D)
+    void half_step(StateView s, Vec<Dim>* hx, Vec<Dim>* hv, Real* hrho, Real* hp, std::uint8_t* hflag,
+                   const FluidRates<Dim>* r, Real dt) {
+        const Tait eos = phys_.eos;
+        Backend::for_each(n_, SURGE_LAMBDA(Index i) {
+            hv[i] = kicked(s.v[i], r[i].dv_dt, dt);
+            hx[i] = drifted(s.x[i], hv[i], r[i].xsph_dv, dt);
+            const DensityUpdate u = eos.update(drifted_density(s.rho[i], r[i].drho_dt, dt));
+            hflag[i] = u.free_surface;
+            hrho[i] = u.rho;
+            hp[i] = u.p;
+        });
+    }
+
+    // x, rho = x, rho + dt (v_half + XSPH_half, D_half), in place.
+    void full_drift(Vec<Dim>* x, Real* rho, Real* p, std::uint8_t* flag, const Vec<Dim>* v_half,
+                    const FluidRates<Dim>* r, Real dt) {
+        const Tait eos = phys_.eos;
+        Backend::for_each(n_, SURGE_LAMBDA(Index i) {
+            x[i] = drifted(x[i], v_half[i], r[i].xsph_dv, dt);
+            const DensityUpdate u = eos.update(drifted_density(rho[i], r[i].drho_dt, dt));
+            flag[i] = u.free_surface;
+            rho[i] = u.rho;
+            p[i] = u.p;
+        });
+    }
+
+    template <RatesOf What>
+    void evaluate(StateView s, Buf<FluidRates<Dim>>& rates) {
+        {
+            const auto timed = phase(Phase::ghosts);
+            ghosts_.make(s.x, s.v, n_);
+        }
+        gather_sources(s);
+        const auto timed = phase(Phase::pairs);
+        rates.resize(n_);
+        FluidRates<Dim>* out = Backend::data(rates);
+        const Neighbourhood<Dim> nb{source_view(), src_cells_.ranges, Backend::data(wall_x_), wall_cells_};
+        const PhysicsT phys = phys_;
+        Backend::for_each(n_, SURGE_LAMBDA(Index i) {
+            out[i] = in_real(fluid_rates<PhysicsT, What, T>(phys, particle_ref(s.x[i], s.v[i], s.rho[i], s.p[i]), nb));
+        });
+    }
+
+    // Fluid and ghosts, sorted by cell into the source block.
+    void gather_sources(StateView s) {
+        const auto timed = phase(Phase::sources);
+        const Index nf = n_, ns = n_ + ghosts_.size;
+        all_x_.resize(ns);
+        Vec<Dim>* all_x = Backend::data(all_x_);
+        const Vec<Dim>* gx = Backend::data(ghosts_.x);
+        Backend::for_each(ns, SURGE_LAMBDA(Index k) { all_x[k] = k < nf ? s.x[k] : gx[k - nf]; });
+        src_cells_.build(grid_, all_x, ns);
+        resize_sources(ns);
+        const Index* order = Backend::data(src_cells_.order);
+        const Vec<Dim>* gv = Backend::data(ghosts_.v);
+        const Index* gsource = Backend::data(ghosts_.source);
+        const Index* gbody = Backend::data(ghosts_.body);
+        Vec<Dim>* sx = Backend::data(src_x_);
+        Vec<Dim>* sv = Backend::data(src_v_);
+        Real* srho = Backend::data(src_rho_);
+        Real* sp = Backend::data(src_p_);
+        Real* sm = Backend::data(src_m_);
+        Real* sp_rho2 = Backend::data(src_p_rho2_);
+        Index* sbody = Backend::data(src_body_);
+        Backend::for_each(ns, SURGE_LAMBDA(Index k) {
+            const Index from = order[k];
+            const bool ghost = from >= nf;
+            const Index i = ghost ? gsource[from - nf] : from;
+            sx[k] = all_x[from];
+            sv[k] = ghost ? gv[from - nf] : s.v[i];
+            srho[k] = s.rho[i];
+            sp[k] = s.p[i];
+            sm[k] = s.m[i];
+            sp_rho2[k] = s.p[i] / (s.rho[i] * s.rho[i]);
+            sbody[k] = ghost ? gbody[from - nf] : -1;
+        });
+    }
+
+    // The fluid in cell order, every field permuted alike.
+    void sort_fluid() {
+        const auto timed = phase(Phase::sort);
+        fluid_cells_.build(grid_, Backend::data(s_.x), n_);
+        permute(s_.x, scratch_vec_);
+        permute(s_.v, scratch_vec_);
+        permute(s_.rho, scratch_real_);
+        permute(s_.p, scratch_real_);
+        permute(s_.m, scratch_real_);
+        permute(s_.free_surface, scratch_flag_);
+        permute(s_.id, scratch_id_);
+    }
+
+    template <class U>
+    void permute(Buf<U>& a, Buf<U>& scratch) {
+        scratch.resize(n_);
+        const Index* order = Backend::data(fluid_cells_.order);
+        const U* from = Backend::data(a);
+        U* to = Backend::data(scratch);
+        Backend::for_each(n_, SURGE_LAMBDA(Index k) { to[k] = from[order[k]]; });
+        std::swap(a, scratch);
+    }
+
+private:
+    // Times a phase to its end on the device, not to the end of its launches.
+    struct Fenced {
+        PhaseTimes::Scope scope;
+        ~Fenced() { Backend::fence(); }
+    };
+    Fenced phase(Phase p) { return Fenced{times_.time(p)}; }
+
+    static StateView view(const State& s) {
+        return {Backend::data(s.x), Backend::data(s.v), Backend::data(s.rho), Backend::data(s.p), Backend::data(s.m)};
+    }
+
+    SourceView<Dim> source_view() const {
+        return {Backend::data(src_x_), Backend::data(src_v_), Backend::data(src_rho_), Backend::data(src_p_),
+                Backend::data(src_m_), Backend::data(src_p_rho2_), Backend::data(src_body_)};
+    }
+
+    static void resize(State& h, Index n) {
+        h.x.resize(n);
+        h.v.resize(n);
+        h.rho.resize(n);
+        h.p.resize(n);
+        h.free_surface.resize(n);
+    }
+
+    void resize_sources(Index ns) {
+        src_x_.resize(ns);
+        src_v_.resize(ns);
+        src_rho_.resize(ns);
+        src_p_.resize(ns);
+        src_m_.resize(ns);
+        src_p_rho2_.resize(ns);
+        src_body_.resize(ns);
+    }
+
+    PhysicsT phys_;
+    CellGrid<Dim> grid_;
+    DeviceGhosts<Backend, Dim> ghosts_;
+    Buf<Vec<Dim>> wall_x_;
+    Buf<Index> wall_cell_start_;
+    CellRanges<Dim> wall_cells_{};
+    Buf<Box<Dim>> obstacles_;
+    Index n_ = 0;
+    State s_, h_;
+    Buf<FluidRates<Dim>> rates_n_, rates_half_;
+    Buf<Vec<Dim>> all_x_;
+    DeviceCellList<Backend, Dim> src_cells_, fluid_cells_;
+    Buf<Vec<Dim>> src_x_, src_v_;
+    Buf<Real> src_rho_, src_p_, src_m_, src_p_rho2_;
+    Buf<Index> src_body_;
+    Buf<Vec<Dim>> scratch_vec_;
+    Buf<Real> scratch_real_;
+    Buf<std::uint8_t> scratch_flag_;
+    Buf<std::int64_t> scratch_id_;
+    typename Backend::Workspace ws_;
+    PhaseTimes times_;
+    bool fresh_ = false;
+};
+
+}  // namespace surge
