@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The device pipeline (sph/device/) run on the CPU's backend gives what the CPU engine gives, to the
-// bit: its cell lists and ghosts, and whole runs' measurements, resumed runs included. The CUDA
+// bit: its cell lists and ghosts, and whole runs' measurements (sampled by the pipeline, every step),
+// resumed runs included. The CUDA
 // backend swaps only the primitives (memory, launch, sort, scan, reduce) under the same code; its
 // agreement with the CPU is bench/gpu_check's to measure on a GPU.
 #include <gtest/gtest.h>

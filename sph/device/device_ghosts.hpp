@@ -23,6 +23,7 @@ struct DeviceGhosts {
     Buf<Index> count, first;
     Buf<Vec<Dim>> x, v;
     Buf<Index> source, body;  // the fluid particle mirrored; the body of the subset's first plane
+    Buf<std::uint8_t> flipped;  // bit a: reflected across a plane normal to axis a
     Index size = 0;
     typename Backend::Workspace ws;
 
@@ -52,22 +53,34 @@ struct DeviceGhosts {
         v.resize(size);
         source.resize(size);
         body.resize(size);
+        flipped.resize(size);
         const Index* f = Backend::data(first);
         Vec<Dim>* gx = Backend::data(x);
         Vec<Dim>* gv = Backend::data(v);
         Index* gs = Backend::data(source);
         Index* gb = Backend::data(body);
+        std::uint8_t* gf = Backend::data(flipped);
         Backend::for_each(n, SURGE_LAMBDA(Index i) {
             Index k = f[i];
             for_each_mirror_image(pl, np, r, vel, fx[i], fv[i],
-                                  [&](const Vec<Dim>& xg, const Vec<Dim>& vg, Index b, std::uint8_t) {
+                                  [&](const Vec<Dim>& xg, const Vec<Dim>& vg, Index b, std::uint8_t flip) {
                                       gx[k] = xg;
                                       gv[k] = vg;
                                       gs[k] = i;
                                       gb[k] = b;
+                                      gf[k] = flip;
                                       ++k;
                                   });
         });
+    }
+
+    // The ghosts' velocities from new fluid velocities fv, the fluid not having moved since make().
+    void update_velocities(const Vec<Dim>* fv) {
+        const Index* gs = Backend::data(source);
+        const std::uint8_t* gf = Backend::data(flipped);
+        Vec<Dim>* gv = Backend::data(v);
+        const GhostVelocity vel = velocity;
+        Backend::for_each(size, SURGE_LAMBDA(Index k) { gv[k] = ghost_velocity(fv[gs[k]], gf[k], vel); });
     }
 };
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A simulation whose steps run in a device pipeline (device/step_pipeline.hpp), seen by the run loop,
-// the measurements and the output exactly as a Simulation is. The state stays on the device; a host
-// Simulation of the same scene mirrors it, and is brought up to date (particles and rates copied
-// back, ghosts and sources rebuilt on the host) only when something reads it: a measurement at its
-// sampling interval, an output, a checkpoint, or a guard that found a particle to name.
+// the measurements and the output exactly as a Simulation is. The state stays on the device, and the
+// measurements are sampled there (sample()). A host Simulation of the same scene mirrors the state,
+// brought up to date (particles and rates copied back, ghosts and sources rebuilt on the host) only
+// when something reads it: an output, a checkpoint, or a guard that found a particle to name.
 #pragma once
 
 #include <memory>
@@ -39,6 +39,9 @@ public:
         synced_ = false;
         return dt;
     }
+
+    // Measurements read where the state is: only their values come back.
+    void sample(const SamplePlan<Dim>& plan, std::vector<double>& values) { pipeline_->sample(plan, values); }
 
     long count_flagged(const ParticleGuard<Dim>& g) { return synced_ ? mirror_.count_flagged(g) : pipeline_->count_flagged(g); }
 

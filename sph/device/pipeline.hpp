@@ -16,6 +16,8 @@
 #pragma once
 
 #include <array>
+#include <limits>
+#include <vector>
 #include <cstdint>
 #include <utility>
 
@@ -24,6 +26,7 @@
 #include "device/lambda.hpp"
 #include "device/step_pipeline.hpp"
 #include "integrate/kick_drift.hpp"
+#include "device/device_sampler.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/simulation.hpp"
 
@@ -55,6 +58,7 @@ public:
     explicit Pipeline(const Simulation<PhysicsT>& host)
         : phys_(host.physics()), grid_(host.grid()), ghosts_(host.ghost_maker()) {
         Backend::upload(wall_x_, host.walls().x);
+        Backend::upload(wall_body_, host.walls().body);
         Backend::upload(wall_cell_start_, host.wall_cells().cell_start());
         wall_cells_ = host.wall_cells().ranges();
         wall_cells_.cell_start = Backend::data(wall_cell_start_);
@@ -74,6 +78,8 @@ public:
         Backend::upload(s_.id, f.id);
         fresh_ = rates != nullptr;
         if (rates) Backend::upload(rates_n_, *rates);
+        fluid_cells_.build(grid_, Backend::data(s_.x), n_);  // the state comes in cell order
+        sources_of_state_ = sources_current_ = false;
     }
 
     void store(FluidParticles<Dim>& f, std::vector<FluidRates<Dim>>& rates) override {
@@ -121,6 +127,31 @@ public:
                                SURGE_LAMBDA(long a, long b) { return a + b; }, ws_);
     }
 
+    void sample(const SamplePlan<Dim>& plan, std::vector<double>& out) override {
+        // Timed by the run loop as measurements, its source refresh included.
+        refresh();
+        current_sources();
+        const FluidView<Dim> f{Backend::data(s_.x), Backend::data(s_.v), Backend::data(s_.rho), Backend::data(s_.p),
+                               Backend::data(s_.m), n_, fluid_cells_.ranges};
+        const Neighbourhood<Dim> nb{source_view(), src_cells_.ranges, Backend::data(wall_x_), wall_cells_};
+        sampler_.sample(phys_, plan, f, nb, Backend::data(wall_body_), out);
+        Backend::fence();
+    }
+
+    // The ghosts and source block of the current state with its current velocities, as measurements
+    // (the body force) read them.
+    void current_sources() {
+        if (sources_current_) return;
+        if (sources_of_state_) {
+            ghosts_.update_velocities(Backend::data(s_.v));
+            copy_source_fields(view(s_));
+        } else {
+            ghosts_.make(Backend::data(s_.x), Backend::data(s_.v), n_);
+            gather_sources(view(s_));
+        }
+        sources_of_state_ = sources_current_ = true;
+    }
+
     void verlet_step(Real dt) override {
         refresh();
         resize(h_, n_);
@@ -148,6 +179,7 @@ public:
             const Real half_dt = 0.5 * dt;
             Backend::for_each(n_, SURGE_LAMBDA(Index i) { v[i] = kicked(v[i], r[i].dv_dt, half_dt); });
         }
+        sources_current_ = false;  // the ghosts and sources still carry v^{n+1/2}
         fresh_ = true;
     }
 
@@ -182,6 +214,8 @@ public:
 
     template <RatesOf What>
     void evaluate(StateView s, Buf<FluidRates<Dim>>& rates) {
+        sources_of_state_ = s.x == Backend::data(s_.x);
+        sources_current_ = sources_of_state_;
         {
             const auto timed = phase(Phase::ghosts);
             ghosts_.make(s.x, s.v, n_);
@@ -206,7 +240,14 @@ public:
         const Vec<Dim>* gx = Backend::data(ghosts_.x);
         Backend::for_each(ns, SURGE_LAMBDA(Index k) { all_x[k] = k < nf ? s.x[k] : gx[k - nf]; });
         src_cells_.build(grid_, all_x, ns);
+        copy_source_fields(s);
+    }
+
+    // The source block's fields from state s and the ghosts, in the order the last gather found.
+    void copy_source_fields(StateView s) {
+        const Index nf = n_, ns = n_ + ghosts_.size;
         resize_sources(ns);
+        const Vec<Dim>* all_x = Backend::data(all_x_);
         const Index* order = Backend::data(src_cells_.order);
         const Vec<Dim>* gv = Backend::data(ghosts_.v);
         const Index* gsource = Backend::data(ghosts_.source);
@@ -294,6 +335,7 @@ private:
     CellGrid<Dim> grid_;
     DeviceGhosts<Backend, Dim> ghosts_;
     Buf<Vec<Dim>> wall_x_;
+    Buf<Index> wall_body_;
     Buf<Index> wall_cell_start_;
     CellRanges<Dim> wall_cells_{};
     Buf<Box<Dim>> obstacles_;
@@ -309,9 +351,12 @@ private:
     Buf<Real> scratch_real_;
     Buf<std::uint8_t> scratch_flag_;
     Buf<std::int64_t> scratch_id_;
+    DeviceSampler<Backend, Dim> sampler_;
     typename Backend::Workspace ws_;
     PhaseTimes times_;
-    bool fresh_ = false;
+    bool fresh_ = false;             // rates_n_ belong to the state
+    bool sources_of_state_ = false;  // the ghosts and sources were made from the state's positions
+    bool sources_current_ = false;   // ... and its velocities
 };
 
 }  // namespace surge

@@ -10,6 +10,7 @@
 
 #include "integrate/time_step.hpp"
 #include "interactions/pair.hpp"
+#include "measure/sample_plan.hpp"
 #include "particles/fluid_particles.hpp"
 #include "solver/escape_check.hpp"
 #include "solver/phase_times.hpp"
@@ -30,6 +31,8 @@ public:
     // Kick-drift-kick Verlet (solver/simulation.hpp), leaving the rates of the new state.
     virtual void verlet_step(Real dt) = 0;
     virtual long count_flagged(const ParticleGuard<Dim>& g) = 0;
+    // The plan's values at the current state, laid out as sample_values() lays them out.
+    virtual void sample(const SamplePlan<Dim>& plan, std::vector<double>& values) = 0;
     virtual PhaseTimes& phase_times() = 0;
     virtual const char* backend() const = 0;
 };

@@ -8,6 +8,7 @@
 // are per metre of span, so F is in N per metre of span.
 #pragma once
 
+#include "measure/fluid_view.hpp"
 #include "solver/fluid_rates.hpp"
 
 namespace surge {
@@ -17,33 +18,39 @@ struct BodyForce {
     Index body;        // index in the simulation's bodies
     Box<Dim> reach;    // the body's box grown by the support radius: only fluid in it can touch the body
 
+    // What fluid particle i adds to the force: -m_i times its interactions with the body's ghosts and
+    // wall particles (zero outside reach). wall_body[j] is the body of wall particle j.
+    template <class PhysicsT>
+    SURGE_HD Vec<Dim> contribution(const PhysicsT& phys, const FluidView<Dim>& f, const Neighbourhood<Dim>& nb,
+                                   const Index* wall_body, Index i) const {
+        const Vec<Dim>& x_i = f.x[i];
+        for (int a = 0; a < Dim; ++a)  // written as Box::contains is, so a NaN position is outside too
+            if (!(x_i[a] >= reach.lo[a] && x_i[a] <= reach.hi[a])) return Vec<Dim>::Zero();
+        const double support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
+        const ParticleRef<Dim> p_i = particle_ref(x_i, f.v[i], f.rho[i], f.p[i]);
+        FluidRates<Dim> acc;
+        nb.source_cells.for_each_candidate(x_i, [&](Index j) {
+            if (nb.sources.body[j] != body) return;
+            const Vec<Dim> r_ij = x_i - nb.sources.x[j];
+            const double r2 = r_ij.squaredNorm();
+            if (r2 < support2) phys.pair(acc, make_pair(phys, p_i, nb.sources, j, r_ij, r2));
+        });
+        nb.wall_cells.for_each_candidate(x_i, [&](Index j) {
+            if (wall_body[j] != body) return;
+            const Vec<Dim> r_ij = x_i - nb.wall_x[j];
+            acc.dv_dt += phys.wall_force.acceleration(r_ij, r_ij.squaredNorm());
+        });
+        return -(f.m[i] * acc.dv_dt);
+    }
+
     // `sim` must be refreshed (its sources and ghosts belong to the current state).
     template <class Sim>
     Vec<Dim> read(const Sim& sim) const {
-        const auto& f = sim.fluid();
-        const auto& phys = sim.physics();
-        const auto& src = sim.sources();
-        const SourceView<Dim> src_view = view_of(src);
-        const auto& walls = sim.walls();
-        const double support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
+        const FluidView<Dim> f = view_of(sim.fluid(), sim.fluid_cells());
+        const Neighbourhood<Dim> nb = neighbourhood_of(sim.sources(), sim.source_cells(), sim.walls(), sim.wall_cells());
+        const Index* wall_body = sim.walls().body.data();
         Vec<Dim> force = Vec<Dim>::Zero();
-        for (Index i = 0; i < f.size(); ++i) {
-            if (!reach.contains(f.x[i])) continue;
-            const ParticleRef<Dim> p_i = particle_ref(f, i);
-            FluidRates<Dim> acc;
-            sim.source_cells().for_each_candidate(f.x[i], [&](Index j) {
-                if (src.body[j] != body) return;
-                const Vec<Dim> r_ij = f.x[i] - src.x[j];
-                const double r2 = r_ij.squaredNorm();
-                if (r2 < support2) phys.pair(acc, make_pair(phys, p_i, src_view, j, r_ij, r2));
-            });
-            sim.wall_cells().for_each_candidate(f.x[i], [&](Index j) {
-                if (walls.body[j] != body) return;
-                const Vec<Dim> r_ij = f.x[i] - walls.x[j];
-                acc.dv_dt += phys.wall_force.acceleration(r_ij, r_ij.squaredNorm());
-            });
-            force -= f.m[i] * acc.dv_dt;
-        }
+        for (Index i = 0; i < f.n; ++i) force += contribution(sim.physics(), f, nb, wall_body, i);
         return force;
     }
 };

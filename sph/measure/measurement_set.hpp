@@ -11,11 +11,7 @@
 
 #include "core/error.hpp"
 #include "io/csv_series.hpp"
-#include "measure/body_force.hpp"
-#include "measure/pressure_sensor.hpp"
-#include "measure/surge_front.hpp"
-#include "measure/velocity_probe.hpp"
-#include "measure/water_gauge.hpp"
+#include "measure/sample_plan.hpp"
 #include "scene/scene.hpp"
 
 namespace surge {
@@ -44,7 +40,7 @@ public:
         const MeasurementSpec& spec = scene.measurements;
         const double h = sim.physics().kernel.h;
         if (spec.surge_front) {
-            front_ = SurgeFrontParams{*spec.surge_front, 0.0, sim.physics().kernel.support_radius(), scene.particle_spacing};
+            plan_.front = SurgeFrontParams{*spec.surge_front, 0.0, sim.physics().kernel.support_radius(), scene.particle_spacing};
             add(resume, folder, "surge_front", {"x_front [m]"});
         }
         if (!spec.pressure.empty()) {
@@ -52,7 +48,7 @@ public:
             for (const PressureSensorSpec& p : spec.pressure) {
                 // Walls that carry the pressure (Adami dummies) are read on the face itself.
                 const double offset = sim.dummies().x.empty() ? h : 0.0;
-                pressure_.push_back(PressureSensor<Dim>::at(p, offset, scene.density, scene.gravity));
+                plan_.pressure.push_back(PressureSensor<Dim>::at(p, offset, scene.density, scene.gravity));
                 cols.push_back(p.name + " [Pa]");
             }
             add(resume, folder, "pressure", cols);
@@ -64,10 +60,10 @@ public:
                     Box<Dim> reach = bodies[k].box;
                     reach.lo.array() -= sim.physics().kernel.support_radius();
                     reach.hi.array() += sim.physics().kernel.support_radius();
-                    forces_.push_back(BodyForce<Dim>{static_cast<Index>(k), reach});
+                    plan_.forces.push_back(BodyForce<Dim>{static_cast<Index>(k), reach});
                 }
         }
-        if (!forces_.empty()) {
+        if (!plan_.forces.empty()) {
             // One body per file column set: Fx, Fy (, Fz); several bodies get their name as a prefix.
             std::vector<std::string> cols;
             const char* axis[] = {"Fx", "Fy", "Fz"};
@@ -83,7 +79,7 @@ public:
                 for (int a = 0; a < Dim - 1; ++a) gauge.base[a] = g.position[a];
                 gauge.base[Dim - 1] = 0.0;
                 gauge.top = scene.tank_size[Dim - 1];
-                gauges_.push_back(gauge);
+                plan_.gauges.push_back(gauge);
                 cols.push_back(g.name + " [m]");
             }
             add(resume, folder, "gauges", cols);
@@ -94,48 +90,33 @@ public:
                 VelocityProbe<Dim> probe;
                 for (int a = 0; a < Dim; ++a) probe.point[a] = v.point[a];
                 probe.component = v.component;
-                velocity_.push_back(probe);
+                plan_.velocity.push_back(probe);
                 cols.push_back(v.name + " [m/s]");
             }
             add(resume, folder, "velocity", cols);
         }
     }
 
-    // Samples when due. The simulation must be refreshed: measurements read its current ghosts.
-    void sample(const Sim& sim) {
+    // Samples when due. The simulation must be refreshed: measurements read its current ghosts. A
+    // simulation whose state is on a device samples there (DeviceSimulation::sample).
+    void sample(Sim& sim) {
         if (sim.time() + 1e-12 < next_) return;
         next_ += interval_;
         if (next_ <= sim.time()) next_ = sim.time() + interval_;
-        const auto& kernel = sim.physics().kernel;
-        const auto& f = sim.fluid();
-        const auto& cells = sim.fluid_cells();
-        std::size_t k = 0;
+        if constexpr (requires { sim.sample(plan_, values_); }) sim.sample(plan_, values_);
+        else sample_values(sim, plan_, values_);
         const double t = sim.time();
-        if (front_) series_[k++].row(t, {surge_front(f, cells, *front_)});
-        if (!pressure_.empty()) {
-            row_.clear();
-            for (const auto& p : pressure_)
-                row_.push_back(p.on_face ? p.read_on_face(kernel, sim.sources(), sim.source_cells()) : p.read(kernel, f, cells));
-            series_[k++].row(t, row_);
-        }
-        if (!forces_.empty()) {
-            row_.clear();
-            for (const auto& b : forces_) {
-                const Vec<Dim> F = b.read(sim);
-                for (int a = 0; a < Dim; ++a) row_.push_back(F[a]);
-            }
-            series_[k++].row(t, row_);
-        }
-        if (!gauges_.empty()) {
-            row_.clear();
-            for (const auto& g : gauges_) row_.push_back(g.read(kernel, f, cells));
-            series_[k++].row(t, row_);
-        }
-        if (!velocity_.empty()) {
-            row_.clear();
-            for (const auto& v : velocity_) row_.push_back(v.read(kernel, f, cells));
-            series_[k++].row(t, row_);
-        }
+        std::size_t k = 0, v = 0;
+        auto write = [&](std::size_t count) {
+            if (count == 0) return;
+            series_[k++].row(t, std::vector<double>(values_.begin() + v, values_.begin() + v + count));
+            v += count;
+        };
+        write(plan_.front ? 1 : 0);
+        write(plan_.pressure.size());
+        write(Dim * plan_.forces.size());
+        write(plan_.gauges.size());
+        write(plan_.velocity.size());
     }
 
     void flush() {
@@ -163,14 +144,10 @@ private:
 
     double interval_;
     double next_ = 0;
-    std::optional<SurgeFrontParams> front_;
-    std::vector<PressureSensor<Dim>> pressure_;
-    std::vector<BodyForce<Dim>> forces_;
-    std::vector<WaterGauge<Dim>> gauges_;
-    std::vector<VelocityProbe<Dim>> velocity_;
+    SamplePlan<Dim> plan_;
     std::vector<CsvSeries> series_;
     std::vector<std::string> files_;
-    std::vector<double> row_;
+    std::vector<double> values_;
 };
 
 }  // namespace surge

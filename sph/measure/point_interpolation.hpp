@@ -7,8 +7,9 @@
 // A point counts as wet when S >= 0.5, the SPH analogue of the VOF isovalue alpha = 0.5.
 #pragma once
 
-#include "neighbours/cell_list.hpp"
-#include "particles/fluid_particles.hpp"
+#include <cmath>
+
+#include "measure/fluid_view.hpp"
 
 namespace surge {
 
@@ -19,21 +20,20 @@ struct PointSample {
     double kernel_sum = 0;       // S [-]
     double pressure = 0;         // <p> [Pa]
     Vec<Dim> velocity = Vec<Dim>::Zero();  // <v> [m/s]
-    bool wet() const { return kernel_sum >= wet_threshold; }
+    SURGE_HD bool wet() const { return kernel_sum >= wet_threshold; }
 };
 
-// `cells` indexes f directly (the fluid is kept in cell order).
 template <class Kernel, int Dim>
-PointSample<Dim> sample_point(const Kernel& kernel, const FluidParticles<Dim>& f, const CellList<Dim>& cells,
-                              const Vec<Dim>& x_s) {
+SURGE_HD PointSample<Dim> sample_point(const Kernel& kernel, const FluidView<Dim>& f, const Vec<Dim>& x_s) {
+    using std::sqrt;
     PointSample<Dim> s;
     const double reach2 = kernel.support_radius() * kernel.support_radius();
     double sum_p = 0;
     Vec<Dim> sum_v = Vec<Dim>::Zero();
-    cells.for_each_candidate(x_s, [&](Index j) {
+    f.cells.for_each_candidate(x_s, [&](Index j) {
         const double r2 = (x_s - f.x[j]).squaredNorm();
         if (r2 >= reach2) return;
-        const double VW = f.m[j] / f.rho[j] * kernel.W(std::sqrt(r2));
+        const double VW = f.m[j] / f.rho[j] * kernel.W(sqrt(r2));
         s.kernel_sum += VW;
         sum_p += VW * f.p[j];
         sum_v += VW * f.v[j];
@@ -43,6 +43,13 @@ PointSample<Dim> sample_point(const Kernel& kernel, const FluidParticles<Dim>& f
         s.velocity = sum_v / s.kernel_sum;
     }
     return s;
+}
+
+// `cells` indexes f directly (the fluid is kept in cell order).
+template <class Kernel, int Dim>
+PointSample<Dim> sample_point(const Kernel& kernel, const FluidParticles<Dim>& f, const CellList<Dim>& cells,
+                              const Vec<Dim>& x_s) {
+    return sample_point(kernel, view_of(f, cells), x_s);
 }
 
 }  // namespace surge

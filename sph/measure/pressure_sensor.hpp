@@ -34,8 +34,8 @@ struct PressureSensor {
     }
 
     template <class Kernel>
-    double read(const Kernel& kernel, const FluidParticles<Dim>& f, const CellList<Dim>& cells) const {
-        const PointSample<Dim> s = sample_point(kernel, f, cells, x_s);
+    SURGE_HD double read(const Kernel& kernel, const FluidView<Dim>& f) const {
+        const PointSample<Dim> s = sample_point(kernel, f, x_s);
         return s.wet() ? s.pressure + hydrostatic : 0.0;
     }
 

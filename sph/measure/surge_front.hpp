@@ -10,8 +10,9 @@
 #include <cmath>
 #include <limits>
 
-#include "neighbours/cell_list.hpp"
-#include "particles/fluid_particles.hpp"
+#include <algorithm>
+
+#include "measure/fluid_view.hpp"
 #include "scene/scene.hpp"
 
 namespace surge {
@@ -23,21 +24,31 @@ struct SurgeFrontParams {
     double spacing;        // dx [m]
 };
 
-// `cells` must index f directly (fluid kept in cell order).
+// Particle i's claim to the front: x_i + dx/2 when it qualifies and lies beyond `beyond`, else -inf
+// (a particle that cannot move the front past `beyond` is not counted, which saves its neighbours).
 template <int Dim>
-double surge_front(const FluidParticles<Dim>& f, const CellList<Dim>& cells, const SurgeFrontParams& p) {
+SURGE_HD double front_candidate(const FluidView<Dim>& f, const SurgeFrontParams& p, Index i, double beyond) {
     const int up = Dim - 1;
+    const double none = -std::numeric_limits<double>::infinity();
+    if (f.x[i][up] - p.floor >= p.spec.height || f.x[i][0] + 0.5 * p.spacing <= beyond) return none;
     const double reach2 = p.support_radius * p.support_radius;
+    int neighbours = 0;
+    f.cells.for_each_candidate(f.x[i], [&](Index j) {
+        if (j != i && (f.x[i] - f.x[j]).squaredNorm() < reach2) ++neighbours;
+    });
+    return neighbours >= p.spec.min_neighbours ? f.x[i][0] + 0.5 * p.spacing : none;
+}
+
+// The front from the largest candidate: nan when no particle qualifies.
+SURGE_HD double front_or_nan(double largest) {
+    return largest > -std::numeric_limits<double>::infinity() ? largest : std::numeric_limits<double>::quiet_NaN();
+}
+
+template <int Dim>
+double surge_front(const FluidView<Dim>& f, const SurgeFrontParams& p) {
     double front = -std::numeric_limits<double>::infinity();
-    for (Index i = 0; i < f.size(); ++i) {
-        if (f.x[i][up] - p.floor >= p.spec.height || f.x[i][0] + 0.5 * p.spacing <= front) continue;
-        int neighbours = 0;
-        cells.for_each_candidate(f.x[i], [&](Index j) {
-            if (j != i && (f.x[i] - f.x[j]).squaredNorm() < reach2) ++neighbours;
-        });
-        if (neighbours >= p.spec.min_neighbours) front = f.x[i][0] + 0.5 * p.spacing;
-    }
-    return std::isfinite(front) ? front : std::numeric_limits<double>::quiet_NaN();
+    for (Index i = 0; i < f.n; ++i) front = std::max(front, front_candidate(f, p, i, front));
+    return front_or_nan(front);
 }
 
 }  // namespace surge

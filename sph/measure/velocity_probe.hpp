@@ -14,8 +14,8 @@ struct VelocityProbe {
     int component;
 
     template <class Kernel>
-    double read(const Kernel& kernel, const FluidParticles<Dim>& f, const CellList<Dim>& cells) const {
-        const PointSample<Dim> s = sample_point(kernel, f, cells, point);
+    SURGE_HD double read(const Kernel& kernel, const FluidView<Dim>& f) const {
+        const PointSample<Dim> s = sample_point(kernel, f, point);
         return s.wet() ? s.velocity[component] : std::numeric_limits<double>::quiet_NaN();
     }
 };

@@ -18,14 +18,14 @@ struct WaterGauge {
     double top;      // [m] upper end of the integration
 
     template <class Kernel>
-    double read(const Kernel& kernel, const FluidParticles<Dim>& f, const CellList<Dim>& cells) const {
+    SURGE_HD double read(const Kernel& kernel, const FluidView<Dim>& f) const {
         const double dz = 0.25 * kernel.h;
         const double start = base[Dim - 1] - kernel.support_radius();
         double H = 0;
         Vec<Dim> x = base;
         for (double z = start + 0.5 * dz; z < top; z += dz) {
             x[Dim - 1] = z;
-            H += sample_point(kernel, f, cells, x).kernel_sum * dz;
+            H += sample_point(kernel, f, x).kernel_sum * dz;
         }
         return H;
     }

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A scene's measurements (measure/sample_plan.hpp) read where the state is, with the functions the host
+// reads them with: a thread per point measurement (pressure, gauge, velocity), a reduction over the
+// fluid for the surge front (a maximum) and for each body's force (a sum). Only the values come back.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "core/arithmetic.hpp"
+#include "device/lambda.hpp"
+#include "measure/sample_plan.hpp"
+
+namespace surge {
+
+template <class Backend, int Dim>
+struct DeviceSampler {
+    template <class U>
+    using Buf = typename Backend::template Buffer<U>;
+
+    Buf<PressureSensor<Dim>> pressure;
+    Buf<WaterGauge<Dim>> gauges;
+    Buf<VelocityProbe<Dim>> probes;
+    Buf<double> values;
+    typename Backend::Workspace ws;
+
+    // The plan's values, laid out as sample_values() lays them out; wall_body[j] is wall particle j's body.
+    template <class PhysicsT>
+    void sample(const PhysicsT& phys, const SamplePlan<Dim>& plan, const FluidView<Dim>& f, const Neighbourhood<Dim>& nb,
+                const Index* wall_body, std::vector<double>& out) {
+        const auto kernel = phys.kernel;
+        const Index n = f.n;
+        out.clear();
+        if (plan.front) {
+            const SurgeFrontParams p = *plan.front;
+            constexpr double none = -std::numeric_limits<double>::infinity();
+            out.push_back(front_or_nan(Backend::reduce(
+                n, none, SURGE_LAMBDA(Index i) { return front_candidate(f, p, i, none); },
+                SURGE_LAMBDA(double a, double b) { return a < b ? b : a; }, ws)));
+        }
+        read_points(plan.pressure, pressure, out, SURGE_LAMBDA(const PressureSensor<Dim>& q) { return q.read(kernel, f); });
+        using Force = SmallVec<Dim, double>;  // a plain aggregate, as a device reduction wants
+        for (const BodyForce<Dim>& body : plan.forces) {
+            const Force F = Backend::reduce(
+                n, Force::Zero(),
+                SURGE_LAMBDA(Index i) {
+                    const Vec<Dim> c = body.contribution(phys, f, nb, wall_body, i);
+                    Force r;
+                    for (int a = 0; a < Dim; ++a) r[a] = c[a];
+                    return r;
+                },
+                SURGE_LAMBDA(Force a, const Force& b) { return a += b; }, ws);
+            for (int a = 0; a < Dim; ++a) out.push_back(F[a]);
+        }
+        read_points(plan.gauges, gauges, out, SURGE_LAMBDA(const WaterGauge<Dim>& g) { return g.read(kernel, f); });
+        read_points(plan.velocity, probes, out, SURGE_LAMBDA(const VelocityProbe<Dim>& v) { return v.read(kernel, f); });
+    }
+
+    // One value per point measurement, a thread each, appended to out.
+    template <class Point, class Read>
+    void read_points(const std::vector<Point>& points, Buf<Point>& on_device, std::vector<double>& out, Read read) {
+        const Index n = static_cast<Index>(points.size());
+        if (n == 0) return;
+        Backend::upload(on_device, points);
+        values.resize(n);
+        const Point* q = Backend::data(on_device);
+        double* value = Backend::data(values);
+        Backend::for_each(n, SURGE_LAMBDA(Index k) { value[k] = read(q[k]); });
+        std::vector<double> host;
+        Backend::download(host, values, n);
+        out.insert(out.end(), host.begin(), host.end());
+    }
+};
+
+}  // namespace surge
