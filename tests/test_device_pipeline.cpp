@@ -132,7 +132,10 @@ INSTANTIATE_TEST_SUITE_P(
         // every-step sampling: pressure sensors on the obstacle and the wall, the obstacle's force
         test::SceneCase{"default_2d", "scenes/dam_break_obstacle_2d.toml", {"particle_spacing=0.008", "end_time=0.15"}},
         // 3D corners of the tank and the column, velocity probes, force on the column
-        test::SceneCase{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.15"}}),
+        test::SceneCase{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.15"}},
+        // the modern preset: Adami wall dummies, sensors on the faces, delta-SPH, artificial viscosity
+        test::SceneCase{"modern_2d", "scenes/dam_break_obstacle_2d_modern.toml", {"particle_spacing=0.008", "end_time=0.15"}},
+        test::SceneCase{"modern_3d", "scenes/tall_column_3d_modern.toml", {"particle_spacing=0.05", "end_time=0.15"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(DevicePipeline, ResumedOnTheHostPipelineWritesTheUninterruptedRun) {
@@ -194,10 +197,15 @@ std::string refusal(const Scene& s, const RunOptions& o) {
 }
 
 TEST(DevicePipeline, RefusesWhatItDoesNotRunBeforeTouchingAnyFile) {
-    const Scene modern = read_scene(test::source("scenes/dam_break_obstacle_2d_modern.toml"), {"particle_spacing=0.02"});
-    const std::string adami = refusal(modern, options("pipeline_refused_adami", Device::host));
-    EXPECT_NE(adami.find("dam_break_obstacle_2d_modern.toml"), std::string::npos) << adami;
-    EXPECT_NE(adami.find("walls.adami_2012"), std::string::npos) << adami;
+    const Scene shepard = read_scene(test::source("scenes/dam_break_obstacle_2d_modern.toml"),
+                                     {"particle_spacing=0.02", "density_reinitialisation.every=7"});
+    const std::string filter = refusal(shepard, options("pipeline_refused_shepard", Device::host));
+    EXPECT_NE(filter.find("dam_break_obstacle_2d_modern.toml"), std::string::npos) << filter;
+    EXPECT_NE(filter.find("density_reinitialisation"), std::string::npos) << filter;
+
+    const Scene molteni = read_scene(test::source("scenes/dam_break_obstacle_2d_modern.toml"),
+                                     {"particle_spacing=0.02", "density_diffusion.model=molteni_colagrossi_2009"});
+    EXPECT_NE(refusal(molteni, options("pipeline_refused_molteni", Device::host)).find("density_diffusion"), std::string::npos);
 
     const Scene pc = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), {"time_stepping.scheme=predictor_corrector"});
     EXPECT_NE(refusal(pc, options("pipeline_refused_pc", Device::host)).find("time_stepping.scheme"), std::string::npos);

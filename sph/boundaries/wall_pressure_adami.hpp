@@ -16,6 +16,8 @@
 
 #include "core/device.hpp"
 #include "core/vec.hpp"
+#include "eos/tait.hpp"
+#include "solver/neighbourhood.hpp"
 
 namespace surge {
 
@@ -38,8 +40,35 @@ struct WallPressureAdami2012 {
     // p_w [Pa] from the sums over the fluid.
     SURGE_HD Real pressure(const Sums& s) const {
         if (!(s.W > 0)) return 0.0;
-        return std::max(0.0, (s.pW + gravity.dot(s.rho_rW)) / s.W);
+        const Real p = (s.pW + gravity.dot(s.rho_rW)) / s.W;
+        return 0.0 < p ? p : 0.0;  // std::max(0.0, p), on a device too
+    }
+
+    // p_w of the dummy at x_w from the fluid slots (body < 0) of a source block in cell order.
+    template <class Kernel>
+    SURGE_HD Real pressure_at(const Kernel& kernel, const SourceView<Dim>& src, const CellRanges<Dim>& cells,
+                              const Vec<Dim>& x_w) const {
+        using std::sqrt;
+        const Real support2 = kernel.support_radius() * kernel.support_radius();
+        Sums sums;
+        cells.for_each_candidate(x_w, [&](Index j) {
+            if (src.body[j] >= 0) return;
+            const Vec<Dim> r_wf = x_w - src.x[j];
+            const Real r2 = r_wf.squaredNorm();
+            if (r2 < support2) add(sums, kernel.W(sqrt(r2)), src.p[j], src.rho[j], r_wf);
+        });
+        return pressure(sums);
     }
 };
+
+// What a dummy of volume V_w [m^Dim] carries into the source block at pressure p_w.
+struct DummyFields {
+    Real p, rho, m, p_rho2;
+};
+
+SURGE_HD DummyFields dummy_fields(const Tait& eos, Real p_w, Real V_w) {
+    const Real rho_w = eos.density(p_w);
+    return {p_w, rho_w, rho_w * V_w, p_w / (rho_w * rho_w)};
+}
 
 }  // namespace surge

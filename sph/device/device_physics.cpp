@@ -17,19 +17,22 @@ std::optional<std::string> device_refusal(const Scene& scene, const RunOptions& 
     }
     const std::string where = std::string("--device ") + name_of(opts.device) + ": " + scene.file.string() + ": ";
     const PhysicsChoice& ph = scene.physics;
-    const char* supported = "the device pipeline runs the paper's baseline: [kernel] type = \"cubic_spline\", "
-                            "[viscosity] model = \"lo_shao_2002\", [xsph], mirror ghosts and Lennard-Jones walls, "
-                            "no artificial viscosity or density diffusion, the Verlet scheme";
-    if (ph.pressure_walls) return where + "key 'walls.adami_2012': wall dummies are not in the device pipeline; " + supported;
+    const char* supported = "the device pipeline runs the paper's baseline ([kernel] type = \"cubic_spline\", [viscosity] "
+                            "model = \"lo_shao_2002\", [xsph], no artificial viscosity or density diffusion) and the "
+                            "modern preset (the same with [artificial_viscosity] model = \"monaghan_1992\" and "
+                            "[density_diffusion] model = \"fourtakas_2019\"), with any walls, in the Verlet scheme";
     if (ph.density_reinitialisation)
         return where + "key 'density_reinitialisation': the Shepard filter is not in the device pipeline; " + supported;
     if (scene.time_stepping.scheme != TimeScheme::verlet)
         return where + "key 'time_stepping.scheme': expected \"verlet\" on the device; " + supported;
     if (ph.kernel != KernelKind::cubic_spline) return where + "key 'kernel.type': " + supported;
     if (ph.viscosity != ViscosityKind::lo_shao_2002) return where + "key 'viscosity.model': " + supported;
-    if (ph.artificial_viscosity) return where + "key 'artificial_viscosity': " + supported;
     if (!ph.xsph_epsilon) return where + "key 'xsph': " + supported;
-    if (ph.density_diffusion != DensityDiffusionKind::none) return where + "key 'density_diffusion': " + supported;
+    const bool modern = ph.artificial_viscosity && ph.density_diffusion == DensityDiffusionKind::fourtakas_2019;
+    const bool baseline = !ph.artificial_viscosity && ph.density_diffusion == DensityDiffusionKind::none;
+    if (!modern && !baseline)
+        return where + (ph.artificial_viscosity ? "keys 'artificial_viscosity' and 'density_diffusion'" : "key 'density_diffusion'") +
+               ": " + supported;
     std::string why;
     if (opts.device == Device::cuda && !cuda_available(why)) return "--device cuda: " + why;
     return std::nullopt;

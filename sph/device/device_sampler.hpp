@@ -38,7 +38,9 @@ struct DeviceSampler {
                 n, none, SURGE_LAMBDA(Index i) { return front_candidate(f, p, i, none); },
                 SURGE_LAMBDA(double a, double b) { return a < b ? b : a; }, ws)));
         }
-        read_points(plan.pressure, pressure, out, SURGE_LAMBDA(const PressureSensor<Dim>& q) { return q.read(kernel, f); });
+        read_points(plan.pressure, pressure, out, SURGE_LAMBDA(const PressureSensor<Dim>& q) {
+            return q.on_face ? q.read_on_face(kernel, nb.sources, nb.source_cells) : q.read(kernel, f);
+        });
         using Force = SmallVec<Dim, double>;  // a plain aggregate, as a device reduction wants
         for (const BodyForce<Dim>& body : plan.forces) {
             const Force F = Backend::reduce(

@@ -36,6 +36,8 @@ std::unique_ptr<StepPipeline<PhysicsT::dim>> make_cuda_pipeline(const Simulation
 }
 
 template std::unique_ptr<StepPipeline<2>> make_cuda_pipeline(const Simulation<BaselinePhysics<2>>&, Precision);
+template std::unique_ptr<StepPipeline<2>> make_cuda_pipeline(const Simulation<ModernPhysics<2>>&, Precision);
 template std::unique_ptr<StepPipeline<3>> make_cuda_pipeline(const Simulation<BaselinePhysics<3>>&, Precision);
+template std::unique_ptr<StepPipeline<3>> make_cuda_pipeline(const Simulation<ModernPhysics<3>>&, Precision);
 
 }  // namespace surge

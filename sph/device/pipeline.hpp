@@ -12,7 +12,7 @@
 //   x, rho = x, rho + dt (half.v + XSPH_half, D_half);  v = half.v;  fluid sorted by cell
 //   ghosts, sources, a_n+1 per particle;  v += dt/2 a_n+1
 // T is the arithmetic of the pair terms (double, or float with positions and r_ij formed in double).
-// Scenes with Adami wall dummies or a density filter are not run here (solver/run_on_device.hpp says so).
+// Scenes with a density filter or the predictor-corrector scheme are not run here (device_refusal says so).
 #pragma once
 
 #include <array>
@@ -26,6 +26,7 @@
 #include "device/lambda.hpp"
 #include "device/step_pipeline.hpp"
 #include "integrate/kick_drift.hpp"
+#include "boundaries/wall_pressure_adami.hpp"
 #include "device/device_sampler.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/simulation.hpp"
@@ -56,7 +57,12 @@ public:
     };
     // From a host simulation as built for the scene: its physics, grid, sorted walls and mirror planes.
     explicit Pipeline(const Simulation<PhysicsT>& host)
-        : phys_(host.physics()), grid_(host.grid()), ghosts_(host.ghost_maker()) {
+        : phys_(host.physics()), grid_(host.grid()), ghosts_(host.ghost_maker()),
+          nd_(static_cast<Index>(host.dummies().x.size())), dummy_volume_(host.dummy_volume()) {
+        Backend::upload(dummy_x_, host.dummies().x);
+        Backend::upload(dummy_body_, host.dummies().body);
+        dummy_slot_.resize(host.dummies().x.size());
+        wall_pressure_.gravity = phys_.gravity;
         Backend::upload(wall_x_, host.walls().x);
         Backend::upload(wall_body_, host.walls().body);
         Backend::upload(wall_cell_start_, host.wall_cells().cell_start());
@@ -234,19 +240,28 @@ public:
     // Fluid and ghosts, sorted by cell into the source block.
     void gather_sources(StateView s) {
         const auto timed = phase(Phase::sources);
-        const Index nf = n_, ns = n_ + ghosts_.size;
+        const Index nf = n_, ng = ghosts_.size, ns = n_ + ghosts_.size + nd_;
         all_x_.resize(ns);
         Vec<Dim>* all_x = Backend::data(all_x_);
         const Vec<Dim>* gx = Backend::data(ghosts_.x);
-        Backend::for_each(ns, SURGE_LAMBDA(Index k) { all_x[k] = k < nf ? s.x[k] : gx[k - nf]; });
+        const Vec<Dim>* dx = Backend::data(dummy_x_);
+        Backend::for_each(ns, SURGE_LAMBDA(Index k) { all_x[k] = k < nf ? s.x[k] : k < nf + ng ? gx[k - nf] : dx[k - nf - ng]; });
         src_cells_.build(grid_, all_x, ns);
+        if (nd_ > 0) {
+            const Index* order = Backend::data(src_cells_.order);
+            Index* slot = Backend::data(dummy_slot_);
+            Backend::for_each(ns, SURGE_LAMBDA(Index k) {
+                if (order[k] >= nf + ng) slot[order[k] - nf - ng] = k;
+            });
+        }
         copy_source_fields(s);
     }
 
     // The source block's fields from state s and the ghosts, in the order the last gather found.
     void copy_source_fields(StateView s) {
-        const Index nf = n_, ns = n_ + ghosts_.size;
+        const Index nf = n_, ng = ghosts_.size, ns = n_ + ghosts_.size + nd_;
         resize_sources(ns);
+        const Index* dbody = Backend::data(dummy_body_);
         const Vec<Dim>* all_x = Backend::data(all_x_);
         const Index* order = Backend::data(src_cells_.order);
         const Vec<Dim>* gv = Backend::data(ghosts_.v);
@@ -261,6 +276,12 @@ public:
         Index* sbody = Backend::data(src_body_);
         Backend::for_each(ns, SURGE_LAMBDA(Index k) {
             const Index from = order[k];
+            if (from >= nf + ng) {  // a wall dummy: rho, p, m are extrapolated below
+                sx[k] = all_x[from];
+                sv[k] = Vec<Dim>::Zero();
+                sbody[k] = dbody[from - nf - ng];
+                return;
+            }
             const bool ghost = from >= nf;
             const Index i = ghost ? gsource[from - nf] : from;
             sx[k] = all_x[from];
@@ -270,6 +291,32 @@ public:
             sm[k] = s.m[i];
             sp_rho2[k] = s.p[i] / (s.rho[i] * s.rho[i]);
             sbody[k] = ghost ? gbody[from - nf] : -1;
+        });
+        if (nd_ > 0) extrapolate_wall_pressure();
+    }
+
+    // Adami et al. 2012: each dummy's pressure from the fluid around it, as the host's SourceAssembly.
+    void extrapolate_wall_pressure() {
+        const auto timed = phase(Phase::wall_pressure);
+        const auto kernel = phys_.kernel;
+        const Tait eos = phys_.eos;
+        const WallPressureAdami2012<Dim> wall = wall_pressure_;
+        const SourceView<Dim> src = source_view();
+        const CellRanges<Dim> cells = src_cells_.ranges;
+        const Vec<Dim>* dx = Backend::data(dummy_x_);
+        const Index* slot = Backend::data(dummy_slot_);
+        const Real V_w = dummy_volume_;
+        Real* sp = Backend::data(src_p_);
+        Real* srho = Backend::data(src_rho_);
+        Real* sm = Backend::data(src_m_);
+        Real* sp_rho2 = Backend::data(src_p_rho2_);
+        Backend::for_each(nd_, SURGE_LAMBDA(Index w) {
+            const DummyFields u = dummy_fields(eos, wall.pressure_at(kernel, src, cells, dx[w]), V_w);
+            const Index k = slot[w];
+            sp[k] = u.p;
+            srho[k] = u.rho;
+            sm[k] = u.m;
+            sp_rho2[k] = u.p_rho2;
         });
     }
 
@@ -334,6 +381,11 @@ private:
     PhysicsT phys_;
     CellGrid<Dim> grid_;
     DeviceGhosts<Backend, Dim> ghosts_;
+    Index nd_;            // Adami wall dummies (fixed)
+    Real dummy_volume_;   // V_w [m^Dim]
+    WallPressureAdami2012<Dim> wall_pressure_{};
+    Buf<Vec<Dim>> dummy_x_;
+    Buf<Index> dummy_body_, dummy_slot_;
     Buf<Vec<Dim>> wall_x_;
     Buf<Index> wall_body_;
     Buf<Index> wall_cell_start_;

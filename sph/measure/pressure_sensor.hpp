@@ -15,6 +15,7 @@
 #pragma once
 
 #include "measure/point_interpolation.hpp"
+#include "solver/neighbourhood.hpp"
 #include "scene/scene.hpp"
 
 namespace surge {
@@ -41,13 +42,14 @@ struct PressureSensor {
 
     // On the face, from a source block of fluid (body < 0) and dummies (no ghosts in such a run).
     template <class Kernel>
-    double read_on_face(const Kernel& kernel, const SourceBlock<Dim>& src, const CellList<Dim>& cells) const {
+    SURGE_HD double read_on_face(const Kernel& kernel, const SourceView<Dim>& src, const CellRanges<Dim>& cells) const {
+        using std::sqrt;
         const double reach2 = kernel.support_radius() * kernel.support_radius();
         double S_fluid = 0, S = 0, sum_p = 0;
         cells.for_each_candidate(x_s, [&](Index j) {
             const double r2 = (x_s - src.x[j]).squaredNorm();
             if (r2 >= reach2) return;
-            const double VW = src.m[j] / src.rho[j] * kernel.W(std::sqrt(r2));
+            const double VW = src.m[j] / src.rho[j] * kernel.W(sqrt(r2));
             if (src.body[j] < 0) S_fluid += VW;
             S += VW;
             sum_p += VW * src.p[j];

@@ -30,10 +30,12 @@ template <class Sim, int Dim = Sim::Dim>
 void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, std::vector<double>& out) {
     const auto& kernel = sim.physics().kernel;
     const FluidView<Dim> f = view_of(sim.fluid(), sim.fluid_cells());
+    const SourceView<Dim> src = view_of(sim.sources());
+    const CellRanges<Dim> src_cells = sim.source_cells().ranges();
     out.clear();
     if (plan.front) out.push_back(surge_front(f, *plan.front));
     for (const auto& p : plan.pressure)
-        out.push_back(p.on_face ? p.read_on_face(kernel, sim.sources(), sim.source_cells()) : p.read(kernel, f));
+        out.push_back(p.on_face ? p.read_on_face(kernel, src, src_cells) : p.read(kernel, f));
     for (const auto& b : plan.forces) {
         const Vec<Dim> F = b.read(sim);
         for (int a = 0; a < Dim; ++a) out.push_back(F[a]);

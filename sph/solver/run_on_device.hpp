@@ -20,7 +20,11 @@ RunSummary run_on_device(Simulation<PhysicsT>&& sim, const Scene& scene, const R
 
 extern template RunSummary run_on_device(Simulation<BaselinePhysics<2>>&&, const Scene&, const RunOptions&,
                                          const RunContext<2>&, Checkpoint*);
+extern template RunSummary run_on_device(Simulation<ModernPhysics<2>>&&, const Scene&, const RunOptions&,
+                                         const RunContext<2>&, Checkpoint*);
 extern template RunSummary run_on_device(Simulation<BaselinePhysics<3>>&&, const Scene&, const RunOptions&,
+                                         const RunContext<3>&, Checkpoint*);
+extern template RunSummary run_on_device(Simulation<ModernPhysics<3>>&&, const Scene&, const RunOptions&,
                                          const RunContext<3>&, Checkpoint*);
 
 }  // namespace surge

@@ -145,6 +145,7 @@ public:
     // density of the last source refresh are.
     const WallParticles<Dim>& dummies() const { return dummies_; }
     Index dummy_slot(Index w) const { return sources_.dummy_slot(w); }
+    Real dummy_volume() const { return dummy_volume_; }  // V_w of each dummy [m^Dim]
     const CellGrid<Dim>& grid() const { return grid_; }
     const TimeStepBounds& last_bounds() const { return bounds_; }
     Real time() const { return time_; }

@@ -71,24 +71,17 @@ public:
     void extrapolate_wall_pressure(const Kernel& kernel, const Tait& eos, const WallPressureAdami2012<Dim>& wall_pressure,
                                    const WallParticles<Dim>& d, Real V_w) {
         const Index nd = static_cast<Index>(d.x.size());
-        const Real support2 = kernel.support_radius() * kernel.support_radius();
+        const SourceView<Dim> src = view_of(block_);
+        const CellRanges<Dim> cells = cells_.ranges();
 #pragma omp parallel for schedule(static)
         for (Index w = 0; w < nd; ++w) {
-            typename WallPressureAdami2012<Dim>::Sums sums;
-            const Vec<Dim>& x_w = d.x[w];
-            cells_.for_each_candidate(x_w, [&](Index j) {
-                if (block_.body[j] >= 0) return;
-                const Vec<Dim> r_wf = x_w - block_.x[j];
-                const Real r2 = r_wf.squaredNorm();
-                if (r2 < support2) WallPressureAdami2012<Dim>::add(sums, kernel.W(std::sqrt(r2)), block_.p[j], block_.rho[j], r_wf);
-            });
-            const Real p_w = wall_pressure.pressure(sums);
-            const Real rho_w = eos.density(p_w);
+            // Reads fluid slots only, writes dummy slots only: no race.
+            const DummyFields u = dummy_fields(eos, wall_pressure.pressure_at(kernel, src, cells, d.x[w]), V_w);
             const Index k = dummy_slot_[w];
-            block_.p[k] = p_w;
-            block_.rho[k] = rho_w;
-            block_.m[k] = rho_w * V_w;
-            block_.p_rho2[k] = p_w / (rho_w * rho_w);
+            block_.p[k] = u.p;
+            block_.rho[k] = u.rho;
+            block_.m[k] = u.m;
+            block_.p_rho2[k] = u.p_rho2;
         }
     }
 
