@@ -135,7 +135,11 @@ INSTANTIATE_TEST_SUITE_P(
         test::SceneCase{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.15"}},
         // the modern preset: Adami wall dummies, sensors on the faces, delta-SPH, artificial viscosity
         test::SceneCase{"modern_2d", "scenes/dam_break_obstacle_2d_modern.toml", {"particle_spacing=0.008", "end_time=0.15"}},
-        test::SceneCase{"modern_3d", "scenes/tall_column_3d_modern.toml", {"particle_spacing=0.05", "end_time=0.15"}}),
+        test::SceneCase{"modern_3d", "scenes/tall_column_3d_modern.toml", {"particle_spacing=0.05", "end_time=0.15"}},
+        // the predictor-corrector, and a Shepard filter every 7 steps
+        test::SceneCase{"plain_pc", "tests/scenes/plain_dam_break_2d.toml", {"end_time=0.08"}},
+        test::SceneCase{"modern_shepard", "scenes/dam_break_obstacle_2d_modern.toml",
+                        {"particle_spacing=0.008", "end_time=0.1", "density_reinitialisation.every=7"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(DevicePipeline, ResumedOnTheHostPipelineWritesTheUninterruptedRun) {
@@ -197,18 +201,14 @@ std::string refusal(const Scene& s, const RunOptions& o) {
 }
 
 TEST(DevicePipeline, RefusesWhatItDoesNotRunBeforeTouchingAnyFile) {
-    const Scene shepard = read_scene(test::source("scenes/dam_break_obstacle_2d_modern.toml"),
-                                     {"particle_spacing=0.02", "density_reinitialisation.every=7"});
-    const std::string filter = refusal(shepard, options("pipeline_refused_shepard", Device::host));
-    EXPECT_NE(filter.find("dam_break_obstacle_2d_modern.toml"), std::string::npos) << filter;
-    EXPECT_NE(filter.find("density_reinitialisation"), std::string::npos) << filter;
-
     const Scene molteni = read_scene(test::source("scenes/dam_break_obstacle_2d_modern.toml"),
                                      {"particle_spacing=0.02", "density_diffusion.model=molteni_colagrossi_2009"});
-    EXPECT_NE(refusal(molteni, options("pipeline_refused_molteni", Device::host)).find("density_diffusion"), std::string::npos);
+    const std::string terms = refusal(molteni, options("pipeline_refused_molteni", Device::host));
+    EXPECT_NE(terms.find("dam_break_obstacle_2d_modern.toml"), std::string::npos) << terms;
+    EXPECT_NE(terms.find("density_diffusion"), std::string::npos) << terms;
 
-    const Scene pc = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), {"time_stepping.scheme=predictor_corrector"});
-    EXPECT_NE(refusal(pc, options("pipeline_refused_pc", Device::host)).find("time_stepping.scheme"), std::string::npos);
+    const Scene wendland = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), {"kernel.type=wendland_c2"});
+    EXPECT_NE(refusal(wendland, options("pipeline_refused_wendland", Device::host)).find("kernel.type"), std::string::npos);
 
     const Scene plain = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"));
     EXPECT_NE(refusal(plain, options("pipeline_refused_fp32", Device::cpu, Precision::fp32)).find("--precision fp32"),

@@ -20,11 +20,7 @@ std::optional<std::string> device_refusal(const Scene& scene, const RunOptions& 
     const char* supported = "the device pipeline runs the paper's baseline ([kernel] type = \"cubic_spline\", [viscosity] "
                             "model = \"lo_shao_2002\", [xsph], no artificial viscosity or density diffusion) and the "
                             "modern preset (the same with [artificial_viscosity] model = \"monaghan_1992\" and "
-                            "[density_diffusion] model = \"fourtakas_2019\"), with any walls, in the Verlet scheme";
-    if (ph.density_reinitialisation)
-        return where + "key 'density_reinitialisation': the Shepard filter is not in the device pipeline; " + supported;
-    if (scene.time_stepping.scheme != TimeScheme::verlet)
-        return where + "key 'time_stepping.scheme': expected \"verlet\" on the device; " + supported;
+                            "[density_diffusion] model = \"fourtakas_2019\"), with any walls, time scheme and density filter";
     if (ph.kernel != KernelKind::cubic_spline) return where + "key 'kernel.type': " + supported;
     if (ph.viscosity != ViscosityKind::lo_shao_2002) return where + "key 'viscosity.model': " + supported;
     if (!ph.xsph_epsilon) return where + "key 'xsph': " + supported;

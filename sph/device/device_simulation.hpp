@@ -33,7 +33,7 @@ public:
         pipeline_->refresh();
         bounds_ = time_step_bounds(mirror_.limits(), pipeline_->extremes());
         const Real dt = bounds_.dt();
-        pipeline_->verlet_step(dt);
+        pipeline_->step(dt, steps_);
         time_ += dt;
         ++steps_;
         synced_ = false;

@@ -12,10 +12,12 @@
 //   x, rho = x, rho + dt (half.v + XSPH_half, D_half);  v = half.v;  fluid sorted by cell
 //   ghosts, sources, a_n+1 per particle;  v += dt/2 a_n+1
 // T is the arithmetic of the pair terms (double, or float with positions and r_ij formed in double).
-// Scenes with a density filter or the predictor-corrector scheme are not run here (device_refusal says so).
+// The predictor-corrector and the Shepard filter follow Simulation's steps the same way. Physics other
+// than device/device_physics.hpp's are refused (device_refusal).
 #pragma once
 
 #include <array>
+#include <optional>
 #include <limits>
 #include <vector>
 #include <cstdint>
@@ -28,6 +30,7 @@
 #include "integrate/kick_drift.hpp"
 #include "boundaries/wall_pressure_adami.hpp"
 #include "device/device_sampler.hpp"
+#include "device/device_updates.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/simulation.hpp"
 
@@ -57,7 +60,8 @@ public:
     };
     // From a host simulation as built for the scene: its physics, grid, sorted walls and mirror planes.
     explicit Pipeline(const Simulation<PhysicsT>& host)
-        : phys_(host.physics()), grid_(host.grid()), ghosts_(host.ghost_maker()),
+        : scheme_(host.scheme()), filter_(host.density_filter()), phys_(host.physics()), grid_(host.grid()),
+          ghosts_(host.ghost_maker()),
           nd_(static_cast<Index>(host.dummies().x.size())), dummy_volume_(host.dummy_volume()) {
         Backend::upload(dummy_x_, host.dummies().x);
         Backend::upload(dummy_body_, host.dummies().body);
@@ -158,64 +162,96 @@ public:
         sources_of_state_ = sources_current_ = true;
     }
 
-    void verlet_step(Real dt) override {
+    void step(Real dt, long step_index) override {
         refresh();
         resize(h_, n_);
-        {
+        if (scheme_ == TimeScheme::verlet) verlet_step(dt);
+        else predictor_corrector_step(dt);
+        if (filter_ && (step_index + 1) % filter_->every == 0) reinitialise_density();
+        if (scheme_ == TimeScheme::verlet) {
+            evaluate<RatesOf::all>(view(s_), rates_n_);  // a^{n+1}: the next step's first kick reuses it
             const auto timed = phase(Phase::integrate);
-            const State& s = s_;
-            half_step(view(s), Backend::data(h_.x), Backend::data(h_.v), Backend::data(h_.rho), Backend::data(h_.p),
-                      Backend::data(h_.free_surface), Backend::data(rates_n_), 0.5 * dt);
+            kick_on_device<Backend, Dim>(Backend::data(s_.v), Backend::data(rates_n_), 0.5 * dt, n_);
+            sources_current_ = false;  // the ghosts and sources still carry v^{n+1/2}
+            fresh_ = true;
+        } else {
+            fresh_ = false;
+            sources_of_state_ = sources_current_ = false;
         }
-        StateView half = view(h_);
-        half.m = Backend::data(s_.m);
-        evaluate<RatesOf::density>(half, rates_half_);  // the drift below reads no more
+    }
+
+    // As Simulation::verlet_step, to the sort; step() evaluates a^{n+1} and kicks.
+    void verlet_step(Real dt) {
         {
             const auto timed = phase(Phase::integrate);
-            full_drift(Backend::data(s_.x), Backend::data(s_.rho), Backend::data(s_.p), Backend::data(s_.free_surface),
-                       Backend::data(h_.v), Backend::data(rates_half_), dt);
+            verlet_half_state_on_device<Backend, Dim>(phys_.eos, into(h_, true), Backend::data(rates_n_), 0.5 * dt, n_);
+        }
+        evaluate<RatesOf::density>(half_view(), rates_half_);  // the drift below reads no more
+        {
+            const auto timed = phase(Phase::integrate);
+            UpdateArrays<Dim> u = into(s_, false);
+            u.at_v = Backend::data(h_.v);
+            advance_on_device<Backend, Dim>(phys_.eos, u, Backend::data(rates_half_), dt, n_);
             std::swap(s_.v, h_.v);
         }
         sort_fluid();
-        evaluate<RatesOf::all>(view(s_), rates_n_);  // a^{n+1}: the next step's first kick reuses it
+    }
+
+    // As Simulation::predictor_corrector_step: half = state + dt/2 F(state); state += dt F(half).
+    void predictor_corrector_step(Real dt) {
         {
             const auto timed = phase(Phase::integrate);
-            Vec<Dim>* v = Backend::data(s_.v);
-            const FluidRates<Dim>* r = Backend::data(rates_n_);
-            const Real half_dt = 0.5 * dt;
-            Backend::for_each(n_, SURGE_LAMBDA(Index i) { v[i] = kicked(v[i], r[i].dv_dt, half_dt); });
+            advance_on_device<Backend, Dim>(phys_.eos, into(h_, true), Backend::data(rates_n_), 0.5 * dt, n_);
         }
-        sources_current_ = false;  // the ghosts and sources still carry v^{n+1/2}
-        fresh_ = true;
+        evaluate<RatesOf::all>(half_view(), rates_half_);
+        {
+            const auto timed = phase(Phase::integrate);
+            UpdateArrays<Dim> u = into(s_, true);
+            u.at_v = Backend::data(h_.v);
+            advance_on_device<Backend, Dim>(phys_.eos, u, Backend::data(rates_half_), dt, n_);
+        }
+        sort_fluid();
     }
 
-    // The phases below are public only because CUDA's extended lambdas may not live in private members.
-
-    // half.v = v + dt a;  half.x, half.rho = x, rho + dt (half.v + XSPH, D)
-    void half_step(StateView s, Vec<Dim>* hx, Vec<Dim>* hv, Real* hrho, Real* hp, std::uint8_t* hflag,
-                   const FluidRates<Dim>* r, Real dt) {
+    // The Shepard filter (solver/density_reinitialisation.hpp) at the state's positions.
+    void reinitialise_density() {
+        ghosts_.make(Backend::data(s_.x), Backend::data(s_.v), n_);
+        gather_sources(view(s_));
+        sources_of_state_ = sources_current_ = true;
+        const auto timed = phase(Phase::filter);
+        const ShepardDensityFilter filter = *filter_;
+        const auto kernel = phys_.kernel;
         const Tait eos = phys_.eos;
+        const Neighbourhood<Dim> nb{source_view(), src_cells_.ranges, Backend::data(wall_x_), wall_cells_};
+        const StateView s = view(s_);
+        filtered_rho_.resize(n_);
+        Real* filtered = Backend::data(filtered_rho_);
         Backend::for_each(n_, SURGE_LAMBDA(Index i) {
-            hv[i] = kicked(s.v[i], r[i].dv_dt, dt);
-            hx[i] = drifted(s.x[i], hv[i], r[i].xsph_dv, dt);
-            const DensityUpdate u = eos.update(drifted_density(s.rho[i], r[i].drho_dt, dt));
-            hflag[i] = u.free_surface;
-            hrho[i] = u.rho;
-            hp[i] = u.p;
+            filtered[i] = filter.density(kernel, particle_ref(s.x[i], s.v[i], s.rho[i], s.p[i]), nb);
         });
-    }
-
-    // x, rho = x, rho + dt (v_half + XSPH_half, D_half), in place.
-    void full_drift(Vec<Dim>* x, Real* rho, Real* p, std::uint8_t* flag, const Vec<Dim>* v_half,
-                    const FluidRates<Dim>* r, Real dt) {
-        const Tait eos = phys_.eos;
+        Real* rho = Backend::data(s_.rho);
+        Real* p = Backend::data(s_.p);
+        std::uint8_t* flag = Backend::data(s_.free_surface);
         Backend::for_each(n_, SURGE_LAMBDA(Index i) {
-            x[i] = drifted(x[i], v_half[i], r[i].xsph_dv, dt);
-            const DensityUpdate u = eos.update(drifted_density(rho[i], r[i].drho_dt, dt));
+            const DensityUpdate u = eos.update(filtered[i]);
             flag[i] = u.free_surface;
             rho[i] = u.rho;
             p[i] = u.p;
         });
+    }
+
+    // Writes into state `to`, reading the current state (velocities too when with_v).
+    UpdateArrays<Dim> into(State& to, bool with_v) {
+        return {Backend::data(s_.x), Backend::data(s_.v), Backend::data(s_.rho), Backend::data(s_.v),
+                Backend::data(to.x), with_v ? Backend::data(to.v) : nullptr, Backend::data(to.rho),
+                Backend::data(to.p), Backend::data(to.free_surface)};
+    }
+
+    // The half state, with the masses of the state (they do not change).
+    StateView half_view() {
+        StateView half = view(h_);
+        half.m = Backend::data(s_.m);
+        return half;
     }
 
     template <RatesOf What>
@@ -378,6 +414,8 @@ private:
         src_body_.resize(ns);
     }
 
+    TimeScheme scheme_;
+    std::optional<ShepardDensityFilter> filter_;
     PhysicsT phys_;
     CellGrid<Dim> grid_;
     DeviceGhosts<Backend, Dim> ghosts_;
@@ -395,6 +433,7 @@ private:
     State s_, h_;
     Buf<FluidRates<Dim>> rates_n_, rates_half_;
     Buf<Vec<Dim>> all_x_;
+    Buf<Real> filtered_rho_;
     DeviceCellList<Backend, Dim> src_cells_, fluid_cells_;
     Buf<Vec<Dim>> src_x_, src_v_;
     Buf<Real> src_rho_, src_p_, src_m_, src_p_rho2_;

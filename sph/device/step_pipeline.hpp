@@ -28,8 +28,9 @@ public:
     // Rates of the current state, when the last step or load did not leave them.
     virtual void refresh() = 0;
     virtual StateExtremes extremes() = 0;
-    // Kick-drift-kick Verlet (solver/simulation.hpp), leaving the rates of the new state.
-    virtual void verlet_step(Real dt) = 0;
+    // One step of the scene's scheme (solver/simulation.hpp); step_index counts the steps before it,
+    // which says when the density filter is due.
+    virtual void step(Real dt, long step_index) = 0;
     virtual long count_flagged(const ParticleGuard<Dim>& g) = 0;
     // The plan's values at the current state, laid out as sample_values() lays them out.
     virtual void sample(const SamplePlan<Dim>& plan, std::vector<double>& values) = 0;

@@ -163,7 +163,7 @@ public:
     const TimeStepLimits& limits() const { return limits_; }
     const GhostMaker<Dim>& ghost_maker() const { return ghost_maker_; }
     TimeScheme scheme() const { return scheme_; }
-    bool has_density_filter() const { return density_filter_.has_value(); }
+    const std::optional<ShepardDensityFilter>& density_filter() const { return density_filter_; }
 
 private:
     // The fluid's cell list from its positions (already in cell order), and, for a fresh state, its
