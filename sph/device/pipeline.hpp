@@ -28,8 +28,8 @@
 #include "device/lambda.hpp"
 #include "device/step_pipeline.hpp"
 #include "integrate/kick_drift.hpp"
-#include "boundaries/wall_pressure_adami.hpp"
 #include "device/device_sampler.hpp"
+#include "device/device_sources.hpp"
 #include "device/device_updates.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/simulation.hpp"
@@ -51,22 +51,12 @@ public:
         Buf<std::int64_t> id;
     };
     // What a rate pass reads of a state.
-    struct StateView {
-        const Vec<Dim>* x;
-        const Vec<Dim>* v;
-        const Real* rho;
-        const Real* p;
-        const Real* m;
-    };
+    using StateView = DeviceStateView<Dim>;
     // From a host simulation as built for the scene: its physics, grid, sorted walls and mirror planes.
     explicit Pipeline(const Simulation<PhysicsT>& host)
         : scheme_(host.scheme()), filter_(host.density_filter()), phys_(host.physics()), grid_(host.grid()),
           ghosts_(host.ghost_maker()),
-          nd_(static_cast<Index>(host.dummies().x.size())), dummy_volume_(host.dummy_volume()) {
-        Backend::upload(dummy_x_, host.dummies().x);
-        Backend::upload(dummy_body_, host.dummies().body);
-        dummy_slot_.resize(host.dummies().x.size());
-        wall_pressure_.gravity = phys_.gravity;
+          sources_(host.dummies(), host.dummy_volume(), host.physics().gravity) {
         Backend::upload(wall_x_, host.walls().x);
         Backend::upload(wall_body_, host.walls().body);
         Backend::upload(wall_cell_start_, host.wall_cells().cell_start());
@@ -143,7 +133,7 @@ public:
         current_sources();
         const FluidView<Dim> f{Backend::data(s_.x), Backend::data(s_.v), Backend::data(s_.rho), Backend::data(s_.p),
                                Backend::data(s_.m), n_, fluid_cells_.ranges};
-        const Neighbourhood<Dim> nb{source_view(), src_cells_.ranges, Backend::data(wall_x_), wall_cells_};
+        const Neighbourhood<Dim> nb{source_view(), sources_.cells.ranges, Backend::data(wall_x_), wall_cells_};
         sampler_.sample(phys_, plan, f, nb, Backend::data(wall_body_), out);
         Backend::fence();
     }
@@ -222,7 +212,7 @@ public:
         const ShepardDensityFilter filter = *filter_;
         const auto kernel = phys_.kernel;
         const Tait eos = phys_.eos;
-        const Neighbourhood<Dim> nb{source_view(), src_cells_.ranges, Backend::data(wall_x_), wall_cells_};
+        const Neighbourhood<Dim> nb{source_view(), sources_.cells.ranges, Backend::data(wall_x_), wall_cells_};
         const StateView s = view(s_);
         filtered_rho_.resize(n_);
         Real* filtered = Backend::data(filtered_rho_);
@@ -266,94 +256,30 @@ public:
         const auto timed = phase(Phase::pairs);
         rates.resize(n_);
         FluidRates<Dim>* out = Backend::data(rates);
-        const Neighbourhood<Dim> nb{source_view(), src_cells_.ranges, Backend::data(wall_x_), wall_cells_};
+        const Neighbourhood<Dim> nb{source_view(), sources_.cells.ranges, Backend::data(wall_x_), wall_cells_};
         const PhysicsT phys = phys_;
         Backend::for_each(n_, SURGE_LAMBDA(Index i) {
             out[i] = in_real(fluid_rates<PhysicsT, What, T>(phys, particle_ref(s.x[i], s.v[i], s.rho[i], s.p[i]), nb));
         });
     }
 
-    // Fluid and ghosts, sorted by cell into the source block.
+    // Fluid, ghosts and wall dummies, sorted by cell into the source block.
     void gather_sources(StateView s) {
         const auto timed = phase(Phase::sources);
-        const Index nf = n_, ng = ghosts_.size, ns = n_ + ghosts_.size + nd_;
-        all_x_.resize(ns);
-        Vec<Dim>* all_x = Backend::data(all_x_);
-        const Vec<Dim>* gx = Backend::data(ghosts_.x);
-        const Vec<Dim>* dx = Backend::data(dummy_x_);
-        Backend::for_each(ns, SURGE_LAMBDA(Index k) { all_x[k] = k < nf ? s.x[k] : k < nf + ng ? gx[k - nf] : dx[k - nf - ng]; });
-        src_cells_.build(grid_, all_x, ns);
-        if (nd_ > 0) {
-            const Index* order = Backend::data(src_cells_.order);
-            Index* slot = Backend::data(dummy_slot_);
-            Backend::for_each(ns, SURGE_LAMBDA(Index k) {
-                if (order[k] >= nf + ng) slot[order[k] - nf - ng] = k;
-            });
-        }
-        copy_source_fields(s);
+        sources_.gather(grid_, s, n_, ghosts_);
+        dummy_pressure();
     }
 
-    // The source block's fields from state s and the ghosts, in the order the last gather found.
+    // The source block's fields from state s, in the order the last gather found.
     void copy_source_fields(StateView s) {
-        const Index nf = n_, ng = ghosts_.size, ns = n_ + ghosts_.size + nd_;
-        resize_sources(ns);
-        const Index* dbody = Backend::data(dummy_body_);
-        const Vec<Dim>* all_x = Backend::data(all_x_);
-        const Index* order = Backend::data(src_cells_.order);
-        const Vec<Dim>* gv = Backend::data(ghosts_.v);
-        const Index* gsource = Backend::data(ghosts_.source);
-        const Index* gbody = Backend::data(ghosts_.body);
-        Vec<Dim>* sx = Backend::data(src_x_);
-        Vec<Dim>* sv = Backend::data(src_v_);
-        Real* srho = Backend::data(src_rho_);
-        Real* sp = Backend::data(src_p_);
-        Real* sm = Backend::data(src_m_);
-        Real* sp_rho2 = Backend::data(src_p_rho2_);
-        Index* sbody = Backend::data(src_body_);
-        Backend::for_each(ns, SURGE_LAMBDA(Index k) {
-            const Index from = order[k];
-            if (from >= nf + ng) {  // a wall dummy: rho, p, m are extrapolated below
-                sx[k] = all_x[from];
-                sv[k] = Vec<Dim>::Zero();
-                sbody[k] = dbody[from - nf - ng];
-                return;
-            }
-            const bool ghost = from >= nf;
-            const Index i = ghost ? gsource[from - nf] : from;
-            sx[k] = all_x[from];
-            sv[k] = ghost ? gv[from - nf] : s.v[i];
-            srho[k] = s.rho[i];
-            sp[k] = s.p[i];
-            sm[k] = s.m[i];
-            sp_rho2[k] = s.p[i] / (s.rho[i] * s.rho[i]);
-            sbody[k] = ghost ? gbody[from - nf] : -1;
-        });
-        if (nd_ > 0) extrapolate_wall_pressure();
+        sources_.copy_fields(s, n_, ghosts_);
+        dummy_pressure();
     }
 
-    // Adami et al. 2012: each dummy's pressure from the fluid around it, as the host's SourceAssembly.
-    void extrapolate_wall_pressure() {
+    void dummy_pressure() {
+        if (sources_.nd == 0) return;
         const auto timed = phase(Phase::wall_pressure);
-        const auto kernel = phys_.kernel;
-        const Tait eos = phys_.eos;
-        const WallPressureAdami2012<Dim> wall = wall_pressure_;
-        const SourceView<Dim> src = source_view();
-        const CellRanges<Dim> cells = src_cells_.ranges;
-        const Vec<Dim>* dx = Backend::data(dummy_x_);
-        const Index* slot = Backend::data(dummy_slot_);
-        const Real V_w = dummy_volume_;
-        Real* sp = Backend::data(src_p_);
-        Real* srho = Backend::data(src_rho_);
-        Real* sm = Backend::data(src_m_);
-        Real* sp_rho2 = Backend::data(src_p_rho2_);
-        Backend::for_each(nd_, SURGE_LAMBDA(Index w) {
-            const DummyFields u = dummy_fields(eos, wall.pressure_at(kernel, src, cells, dx[w]), V_w);
-            const Index k = slot[w];
-            sp[k] = u.p;
-            srho[k] = u.rho;
-            sm[k] = u.m;
-            sp_rho2[k] = u.p_rho2;
-        });
+        sources_.extrapolate_wall_pressure(phys_.kernel, phys_.eos);
     }
 
     // The fluid in cell order, every field permuted alike.
@@ -391,10 +317,7 @@ private:
         return {Backend::data(s.x), Backend::data(s.v), Backend::data(s.rho), Backend::data(s.p), Backend::data(s.m)};
     }
 
-    SourceView<Dim> source_view() const {
-        return {Backend::data(src_x_), Backend::data(src_v_), Backend::data(src_rho_), Backend::data(src_p_),
-                Backend::data(src_m_), Backend::data(src_p_rho2_), Backend::data(src_body_)};
-    }
+    SourceView<Dim> source_view() const { return sources_.view(); }
 
     static void resize(State& h, Index n) {
         h.x.resize(n);
@@ -404,26 +327,13 @@ private:
         h.free_surface.resize(n);
     }
 
-    void resize_sources(Index ns) {
-        src_x_.resize(ns);
-        src_v_.resize(ns);
-        src_rho_.resize(ns);
-        src_p_.resize(ns);
-        src_m_.resize(ns);
-        src_p_rho2_.resize(ns);
-        src_body_.resize(ns);
-    }
 
     TimeScheme scheme_;
     std::optional<ShepardDensityFilter> filter_;
     PhysicsT phys_;
     CellGrid<Dim> grid_;
     DeviceGhosts<Backend, Dim> ghosts_;
-    Index nd_;            // Adami wall dummies (fixed)
-    Real dummy_volume_;   // V_w [m^Dim]
-    WallPressureAdami2012<Dim> wall_pressure_{};
-    Buf<Vec<Dim>> dummy_x_;
-    Buf<Index> dummy_body_, dummy_slot_;
+    DeviceSources<Backend, Dim> sources_;
     Buf<Vec<Dim>> wall_x_;
     Buf<Index> wall_body_;
     Buf<Index> wall_cell_start_;
@@ -432,12 +342,8 @@ private:
     Index n_ = 0;
     State s_, h_;
     Buf<FluidRates<Dim>> rates_n_, rates_half_;
-    Buf<Vec<Dim>> all_x_;
     Buf<Real> filtered_rho_;
-    DeviceCellList<Backend, Dim> src_cells_, fluid_cells_;
-    Buf<Vec<Dim>> src_x_, src_v_;
-    Buf<Real> src_rho_, src_p_, src_m_, src_p_rho2_;
-    Buf<Index> src_body_;
+    DeviceCellList<Backend, Dim> fluid_cells_;
     Buf<Vec<Dim>> scratch_vec_;
     Buf<Real> scratch_real_;
     Buf<std::uint8_t> scratch_flag_;
