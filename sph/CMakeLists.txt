@@ -25,7 +25,9 @@ add_library(surge_sph
 )
 # The device pipeline for CUDA (issue 14), or the file that says this build has none.
 if(SURGE_CUDA)
-  target_sources(surge_sph PRIVATE device/make_cuda_pipeline.cu)
+  # One file per physics and dimension, so that they compile in parallel.
+  target_sources(surge_sph PRIVATE device/cuda_runtime_info.cu device/make_cuda_pipeline_baseline_2d.cu
+    device/make_cuda_pipeline_baseline_3d.cu device/make_cuda_pipeline_modern_2d.cu device/make_cuda_pipeline_modern_3d.cu)
   target_compile_definitions(surge_sph PUBLIC SURGE_CUDA=1)
   # nvcc passes the OpenMP flag on to the host compiler for the host code it includes.
   target_compile_options(surge_sph PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The device pipeline's primitives on an NVIDIA GPU: device memory that owns itself, one kernel launch
 // per loop (a thread per index), CUB's stable radix sort of (key, index) pairs limited to the key bits
-// in use, CUB's exclusive scan and reduction. Compiled by nvcc only (device/make_cuda_pipeline.cu).
+// in use, CUB's exclusive scan and reduction. Compiled by nvcc only (device/make_cuda_pipeline_*.cu).
 // An error of the CUDA runtime throws, naming the call; kernel errors surface at the next fence.
 #pragma once
 

@@ -2,8 +2,8 @@
 // The physics the device pipeline is compiled for, and what else a scene needs to run there. Each
 // combination of terms is its own instantiation (solver/physics.hpp), compiled by nvcc once per
 // dimension and precision; the pipeline is built for the paper's baseline and the modern preset, the
-// two that the validation campaigns run. Adding a combination is a line here, in make_cuda_pipeline.cu
-// and in run_on_device.cpp.
+// two that the validation campaigns run. Adding a combination is a line here, a make_cuda_pipeline_*.cu
+// file and two lines in run_on_device.cpp.
 #pragma once
 
 #include <optional>

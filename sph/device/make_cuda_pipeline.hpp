@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The CUDA pipeline as the host code sees it: a StepPipeline made from the scene's host simulation,
-// compiled by nvcc in make_cuda_pipeline.cu for the physics of device/device_physics.hpp. A build
+// compiled by nvcc in make_cuda_pipeline_*.cu for the physics of device/device_physics.hpp. A build
 // without CUDA (SURGE_CUDA off) has cuda_unavailable.cpp instead, which says so.
 #pragma once
 

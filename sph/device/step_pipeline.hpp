@@ -2,7 +2,7 @@
 // What DeviceSimulation asks of a device pipeline, whatever its backend and arithmetic: the state in
 // and out at the intervals that need it, the Verlet step, the time-step extremes and the guard count.
 // An interface, so the host code (run loop, measurements, output) is compiled once by the C++ compiler
-// and only the pipeline itself by nvcc (device/pipeline.hpp, device/make_cuda_pipeline.cu).
+// and only the pipeline itself by nvcc (device/pipeline.hpp, device/make_cuda_pipeline_*.cu).
 #pragma once
 
 #include <memory>
