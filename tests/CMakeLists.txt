@@ -18,6 +18,7 @@ add_executable(surge_tests
   test_modern_options.cpp
   test_checkpoint_resume.cpp
   test_device_pipeline.cpp
+  test_pairwise_rates.cpp
   test_bad_input.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

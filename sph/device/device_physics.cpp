@@ -16,6 +16,9 @@ std::optional<std::string> device_refusal(const Scene& scene, const RunOptions& 
         return std::nullopt;
     }
     const std::string where = std::string("--device ") + name_of(opts.device) + ": " + scene.file.string() + ": ";
+    if (scene.neighbours.pair_evaluation != PairEvaluation::per_particle)
+        return where + "key 'neighbours.pair_evaluation': the device pipeline evaluates per particle (one thread per "
+                       "particle, no write conflicts); \"once\" is the CPU engine's";
     const PhysicsChoice& ph = scene.physics;
     const char* supported = "the device pipeline runs the paper's baseline ([kernel] type = \"cubic_spline\", [viscosity] "
                             "model = \"lo_shao_2002\", [xsph], no artificial viscosity or density diffusion) and the "

@@ -26,6 +26,26 @@ struct Pair {
     bool j_is_boundary;        // j is not fluid: a mirrored ghost (Type II) or a wall dummy particle
 };
 
+// The pair as j sees it: r_ji = -r_ij, v_ji = -v_ij, grad_j W_ji = -grad_i W_ij (each negation exact), the two
+// particles' fields exchanged, m_i the neighbour's mass. i is fluid, so j's neighbour is no boundary. A term
+// called with it gives bit for bit what j's own neighbour loop would give for i.
+template <int Dim, class T>
+SURGE_HD Pair<Dim, T> swapped(const Pair<Dim, T>& q, T m_i) {
+    Pair<Dim, T> s = q;
+    s.r_ij = -q.r_ij;
+    s.v_ij = -q.v_ij;
+    s.grad_W = -q.grad_W;
+    s.m_j = m_i;
+    s.rho_i = q.rho_j;
+    s.rho_j = q.rho_i;
+    s.p_i = q.p_j;
+    s.p_j = q.p_i;
+    s.p_rho2_i = q.p_rho2_j;
+    s.p_rho2_j = q.p_rho2_i;
+    s.j_is_boundary = false;
+    return s;
+}
+
 // Rates of one fluid particle, summed over its neighbours.
 template <int Dim, class T = Real>
 struct FluidRates {

@@ -154,6 +154,12 @@ void read_physics(TableReader& top, Scene& s) {
         require(s.time_stepping.viscous > 0 && s.time_stepping.viscous <= 1, *t, "viscous", "expected 0 < viscous <= 1");
         t->finish();
     }
+    if (auto nb = top.table("neighbours")) {
+        s.neighbours.pair_evaluation = nb->word_or("pair_evaluation", {"per_particle", "once"}, "per_particle") == "once"
+                                           ? PairEvaluation::once
+                                           : PairEvaluation::per_particle;
+        nb->finish();
+    }
 }
 
 void read_measurements(TableReader& top, Scene& s) {

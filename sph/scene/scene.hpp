@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "integrate/time_scheme.hpp"
+#include "neighbours/pair_evaluation.hpp"
 
 namespace surge {
 
@@ -71,6 +72,10 @@ struct TimeStepping {
     double viscous = 0.125; // dt <= viscous h^2 / nu
 };
 
+struct NeighbourOptions {
+    PairEvaluation pair_evaluation = PairEvaluation::per_particle;
+};
+
 struct SurgeFrontSpec {
     double height = 0.0;    // [m] band above the floor
     int min_neighbours = 4; // [-] fewer fluid neighbours: a detached droplet
@@ -124,6 +129,7 @@ struct Scene {
 
     PhysicsChoice physics;
     TimeStepping time_stepping;
+    NeighbourOptions neighbours;
     MeasurementSpec measurements;
 };
 

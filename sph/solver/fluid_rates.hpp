@@ -3,7 +3,6 @@
 // force and gravity. This is the loop body of every force pass.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -94,6 +93,13 @@ SURGE_HD FluidRates<Dim> in_real(const FluidRates<Dim, T>& r) {
 // What a rate pass computes: everything, or only d rho/dt and the XSPH drift (RatesOf::density).
 enum class RatesOf { all, density };
 
+// One neighbour's terms added to acc: all of them, or those of d rho/dt and the XSPH drift.
+template <RatesOf What, class PhysicsT, class T, int Dim = PhysicsT::dim>
+SURGE_HD void add_pair(const PhysicsT& phys, FluidRates<Dim, T>& acc, const Pair<Dim, T>& q) {
+    if constexpr (What == RatesOf::all) phys.pair(acc, q);
+    else phys.density_pair(acc, q);
+}
+
 // The Type I wall force and gravity, which every full rate pass adds after the kernel sums.
 template <class PhysicsT, class T, int Dim = PhysicsT::dim>
 SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb,
@@ -119,8 +125,7 @@ SURGE_HD FluidRates<Dim, T> fluid_rates(const PhysicsT& phys, const ParticleRef<
         const Real r2 = r_ij.squaredNorm();
         if (r2 >= support2) return;
         const Pair<Dim, T> q = make_pair(phys, i, source_of<T>(nb.sources, j), in_arithmetic<T>(r_ij), T(r2));
-        if constexpr (What == RatesOf::all) phys.pair(acc, q);
-        else phys.density_pair(acc, q);
+        add_pair<What>(phys, acc, q);
     });
     if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, i, nb, acc);
     return acc;

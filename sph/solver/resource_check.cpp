@@ -2,6 +2,8 @@
 // Particle, cell and memory estimates from the scene alone (no lattice is built).
 #include "solver/resource_check.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "interactions/pair.hpp"
 
 namespace surge {
 
@@ -71,6 +74,9 @@ ResourceEstimate estimate_resources(const Scene& s) {
     const double per_particle = d == 2 ? bytes_per_particle_2d : bytes_per_particle_3d;
     e.bytes = fixed_bytes + per_particle * e.fluid_particles + bytes_per_surface_particle * e.boundary_particles +
               bytes_per_cell * e.cells;
+    // Pairs evaluated once: each thread sums into rates of its own for every particle (solver/pairwise_rates.hpp).
+    if (s.neighbours.pair_evaluation == PairEvaluation::once)
+        e.bytes += e.fluid_particles * omp_get_max_threads() * double(d == 2 ? sizeof(FluidRates<2>) : sizeof(FluidRates<3>));
     return e;
 }
 

@@ -33,10 +33,12 @@
 #include "boundaries/wall_pressure_adami.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
+#include "neighbours/pair_evaluation.hpp"
 #include "solver/density_reinitialisation.hpp"
 #include "solver/escape_check.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/initial_state.hpp"
+#include "solver/pairwise_rates.hpp"
 #include "solver/phase_times.hpp"
 #include "solver/source_assembly.hpp"
 #include "solver/state_updates.hpp"
@@ -50,8 +52,11 @@ public:
 
     Simulation(const PhysicsT& phys, InitialState<Dim> init, GhostMaker<Dim> ghosts, TimeStepLimits limits,
                TimeScheme scheme = TimeScheme::predictor_corrector,
-               std::optional<ShepardDensityFilter> density_filter = std::nullopt)
-        : scheme_(scheme), density_filter_(density_filter), phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
+               std::optional<ShepardDensityFilter> density_filter = std::nullopt,
+               PairEvaluation pairs = PairEvaluation::per_particle)
+        : scheme_(scheme), density_filter_(density_filter),
+          pairwise_(pairs == PairEvaluation::once ? std::optional<PairwiseRates<PhysicsT>>(std::in_place) : std::nullopt),
+          phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           dummies_(std::move(init.dummies)), dummy_volume_(init.dummy_volume), ghost_maker_(std::move(ghosts)), limits_(limits) {
         wall_pressure_.gravity = phys_.gravity;
         grid_ = CellGrid<Dim>::covering(init.domain.lo, init.domain.hi, phys_.kernel.support_radius());
@@ -163,6 +168,7 @@ public:
     const TimeStepLimits& limits() const { return limits_; }
     const GhostMaker<Dim>& ghost_maker() const { return ghost_maker_; }
     TimeScheme scheme() const { return scheme_; }
+    PairEvaluation pair_evaluation() const { return pairwise_ ? PairEvaluation::once : PairEvaluation::per_particle; }
     const std::optional<ShepardDensityFilter>& density_filter() const { return density_filter_; }
 
 private:
@@ -252,6 +258,7 @@ private:
         const Index n = f.size();
         rates.resize(n);
         const PhysicsT& phys = phys_;
+        if (pairwise_) return pairwise_->template evaluate<What>(phys, f, nb, sources_.cells().order(), rates);
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) rates[i] = fluid_rates<PhysicsT, What>(phys, particle_ref(f, i), nb);
     }
@@ -282,6 +289,7 @@ private:
 
     TimeScheme scheme_;
     std::optional<ShepardDensityFilter> density_filter_;
+    std::optional<PairwiseRates<PhysicsT>> pairwise_;  // set: each fluid pair evaluated once
     PhysicsT phys_;
     FluidParticles<Dim> fluid_;
     FluidParticles<Dim> half_;

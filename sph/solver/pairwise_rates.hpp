@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A rate pass with each fluid pair evaluated once ([neighbours] pair_evaluation = "once"):
+//
+//   for every fluid pair (i, j) within the support, i < j:
+//     r_ij, |r_ij|, W_ij and grad_i W_ij once (make_pair),
+//     rates_i += terms(q),  rates_j += terms(swapped(q))        (interactions/pair.hpp)
+//   a ghost or wall-dummy neighbour acts on i alone, as in the per-particle pass (solver/fluid_rates.hpp).
+//
+// The terms are Physics::pair and ::density_pair, called for each side, so every contribution is bit for
+// bit the per-particle pass's: only the order of the sums differs. What is saved is the pair's geometry,
+// kernel and gradient on the second side, most of a pair's cost (bench/README.md). Each thread sums into
+// its own rates (the j side may belong to another thread's particles); they are added up in thread
+// order, so the results are the same on the same thread count and differ by round-off between counts.
+#pragma once
+
+#include <omp.h>
+
+#include <vector>
+
+#include "solver/fluid_rates.hpp"
+
+namespace surge {
+
+template <class PhysicsT>
+class PairwiseRates {
+public:
+    static constexpr int Dim = PhysicsT::dim;
+
+    // rates of every particle of f; origin[k]: the particle source slot k was copied from (fluid: < f.size()).
+    template <RatesOf What>
+    void evaluate(const PhysicsT& phys, const FluidParticles<Dim>& f, const Neighbourhood<Dim>& nb,
+                  const std::vector<Index>& origin, std::vector<FluidRates<Dim>>& rates) {
+        const Index n = f.size();
+        const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
+        partial_.resize(omp_get_max_threads());
+        rates.resize(n);
+#pragma omp parallel
+        {
+            std::vector<FluidRates<Dim>>& mine = partial_[omp_get_thread_num()];
+            mine.assign(n, FluidRates<Dim>{});
+#pragma omp for schedule(static)
+            for (Index i = 0; i < n; ++i) {
+                const ParticleRef<Dim> pi = particle_ref(f, i);
+                const Real m_i = f.m[i];
+                FluidRates<Dim> acc = mine[i];  // what this thread's partners j < i gave i already
+                nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
+                    const Index j = origin[k];
+                    const bool fluid = j < n;
+                    if (fluid && j <= i) return;  // the pair is i's partner's; the self pair adds nothing
+                    const Vec<Dim> r_ij = pi.x - nb.sources.x[k];
+                    const Real r2 = r_ij.squaredNorm();
+                    if (r2 >= support2) return;
+                    const Pair<Dim> q = make_pair(phys, pi, nb.sources, k, r_ij, r2);
+                    add_pair<What>(phys, acc, q);
+                    if (fluid) add_pair<What>(phys, mine[j], swapped(q, m_i));
+                });
+                mine[i] = acc;
+            }
+            const int threads = omp_get_num_threads();
+#pragma omp for schedule(static)
+            for (Index i = 0; i < n; ++i) {
+                FluidRates<Dim> sum = partial_[0][i];
+                for (int t = 1; t < threads; ++t) {
+                    const FluidRates<Dim>& r = partial_[t][i];
+                    sum.dv_dt += r.dv_dt;
+                    sum.drho_dt += r.drho_dt;
+                    sum.xsph_dv += r.xsph_dv;
+                }
+                if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, particle_ref(f, i), nb, sum);
+                rates[i] = sum;
+            }
+        }
+    }
+
+    // Bytes of the per-thread sums at n particles (solver/resource_check.cpp).
+    static double bytes(Index n, int threads) { return double(n) * threads * sizeof(FluidRates<Dim>); }
+
+private:
+    std::vector<std::vector<FluidRates<Dim>>> partial_;  // one per thread
+};
+
+}  // namespace surge

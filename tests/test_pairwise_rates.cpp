@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// [neighbours] pair_evaluation = "once" (solver/pairwise_rates.hpp): the j side of a pair, made by
+// swapped(), is bit for bit what j's own neighbour loop gives; whole runs agree with the per-particle
+// pass to round-off and differ from it (the mode really switches); the same thread count repeats a
+// run exactly; the device pipeline refuses it.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "pair_sample.hpp"
+#include "scene/scene.hpp"
+#include "solver/run_scene.hpp"
+#include "support/csv.hpp"
+#include "support/paths.hpp"
+#include "support/run_files.hpp"
+
+namespace surge {
+namespace {
+
+// The sample from j's side: j becomes the particle, i its fluid neighbour.
+template <int Dim>
+PairSample<Dim> seen_from_j(const PairSample<Dim>& s, Real m_i) {
+    PairSample<Dim> t;
+    t.i = particle_ref(s.x_j, s.v_j, s.rho_j, s.p_j);
+    t.x_j = s.i.x;
+    t.v_j = s.i.v;
+    t.m_j = m_i;
+    t.rho_j = s.i.rho;
+    t.p_j = s.i.p;
+    t.j_is_boundary = false;
+    return t;
+}
+
+template <int Dim, class PhysicsT>
+void expect_swapped_is_js_own_pair(const PhysicsT& phys) {
+    int checked = 0;
+    for (PairSample<Dim> s : random_pair_samples<Dim>(2000, 11)) {
+        s.j_is_boundary = false;  // only fluid pairs are evaluated once
+        const Real m_i = s.m_j * 1.03;
+        SourceOf<Dim> j{s.v_j, s.m_j, s.rho_j, s.p_j, s.p_j / (s.rho_j * s.rho_j), false};
+        const Vec<Dim> r_ij = s.i.x - s.x_j;
+        FluidRates<Dim> from_swap;
+        phys.pair(from_swap, swapped(make_pair(phys, s.i, j, r_ij, r_ij.squaredNorm()), m_i));
+        const FluidRates<Dim> own = pair_rates<Real>(phys, seen_from_j(s, m_i));
+        for (int a = 0; a < Dim; ++a) {
+            ASSERT_EQ(from_swap.dv_dt[a], own.dv_dt[a]) << "pair " << checked;
+            ASSERT_EQ(from_swap.xsph_dv[a], own.xsph_dv[a]) << "pair " << checked;
+        }
+        ASSERT_EQ(from_swap.drho_dt, own.drho_dt) << "pair " << checked;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 2000);
+}
+
+TEST(PairwiseRates, SwappedPairGivesJsOwnContributionBaseline2D) { expect_swapped_is_js_own_pair<2>(baseline_physics<2>()); }
+TEST(PairwiseRates, SwappedPairGivesJsOwnContributionModern3D) { expect_swapped_is_js_own_pair<3>(modern_physics<3>()); }
+
+// The swap must exchange every field a term reads: with one left out, the comparison above fails.
+TEST(PairwiseRates, TheComparisonSeesAFieldLeftUnswapped) {
+    const auto phys = modern_physics<2>();
+    PairSample<2> s = random_pair_samples<2>(1, 5)[0];
+    s.j_is_boundary = false;
+    SourceOf<2> j{s.v_j, s.m_j, s.rho_j, s.p_j, s.p_j / (s.rho_j * s.rho_j), false};
+    const Vec<2> r_ij = s.i.x - s.x_j;
+    Pair<2> q = swapped(make_pair(phys, s.i, j, r_ij, r_ij.squaredNorm()), s.m_j);
+    std::swap(q.p_i, q.p_j);  // as if swapped() had forgotten the pressures (Fourtakas' rho^H reads p_i)
+    FluidRates<2> wrong;
+    phys.pair(wrong, q);
+    const FluidRates<2> own = pair_rates<Real>(phys, seen_from_j(s, s.m_j));
+    EXPECT_NE(wrong.drho_dt, own.drho_dt);
+}
+
+RunOptions options(const std::string& name) {
+    RunOptions o;
+    o.output = test::fresh_output(name);
+    o.write_particles = true;  // the final particles file holds the state to the bit (the CSVs print 9 digits)
+    o.build_id = "test-build";
+    return o;
+}
+
+std::string final_particles(const std::filesystem::path& run) {
+    return test::read_file(run / "particles" / "particles_000001.vtp");
+}
+
+std::filesystem::path run(const std::string& name, const char* scene, std::vector<std::string> overrides,
+                          const char* pairs, int threads) {
+    overrides.push_back(std::string("neighbours.pair_evaluation=") + pairs);
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const RunOptions o = options(name);
+    run_scene(read_scene(test::source(scene), overrides), o);
+    omp_set_num_threads(before);
+    return o.output;
+}
+
+// Largest |a - b| of every measurement column over the run, relative to the column's largest |value|
+// (infinite where one run has a nan, a dry sensor, that the other has not).
+double worst_relative_difference(const std::filesystem::path& a, const std::filesystem::path& b) {
+    double worst = 0;
+    for (const auto& [name, text] : test::measurements(b)) {
+        const test::Table x = test::read_csv(a / "measurements" / name);
+        const test::Table y = test::read_csv(b / "measurements" / name);
+        EXPECT_EQ(x.header, y.header) << name;
+        for (std::size_t c = 1; c < y.header.size() && c < x.header.size(); ++c) {
+            const auto &u = x.columns[c], &w = y.columns[c];
+            EXPECT_EQ(u.size(), w.size()) << name << " " << y.header[c];
+            double scale = 0, diff = 0;
+            for (std::size_t r = 0; r < std::min(u.size(), w.size()); ++r) {
+                if (std::isnan(u[r]) != std::isnan(w[r])) return INFINITY;
+                if (std::isnan(w[r])) continue;
+                scale = std::max(scale, std::abs(w[r]));
+                diff = std::max(diff, std::abs(u[r] - w[r]));
+            }
+            if (scale > 0) worst = std::max(worst, diff / scale);
+        }
+    }
+    return worst;
+}
+
+struct Case {
+    const char* name;
+    const char* scene;
+    std::vector<std::string> overrides;
+};
+
+class PairwiseRuns : public ::testing::TestWithParam<Case> {};
+
+// About 100 steps, sampled every step: round-off has not yet grown into the flow's chaos (bench/README.md).
+TEST_P(PairwiseRuns, AgreeWithThePerParticlePassToRoundOff) {
+    const Case& c = GetParam();
+    for (int threads : {1, 2}) {
+        const std::string tag = std::string(c.name) + "_t" + std::to_string(threads);
+        const auto ref = run("pairwise_ref_" + tag, c.scene, c.overrides, "per_particle", threads);
+        const auto once = run("pairwise_once_" + tag, c.scene, c.overrides, "once", threads);
+        ASSERT_FALSE(final_particles(ref).empty()) << tag;
+        EXPECT_TRUE(final_particles(once) != final_particles(ref)) << "the mode did not switch (" << tag << ")";
+        EXPECT_LT(worst_relative_difference(once, ref), 1e-9) << tag;
+    }
+}
+
+TEST_P(PairwiseRuns, RepeatExactlyOnTheSameThreadCount) {
+    const Case& c = GetParam();
+    const auto a = run(std::string("pairwise_a_") + c.name, c.scene, c.overrides, "once", 2);
+    const auto b = run(std::string("pairwise_b_") + c.name, c.scene, c.overrides, "once", 2);
+    EXPECT_TRUE(test::measurements(a) == test::measurements(b));
+    ASSERT_FALSE(final_particles(a).empty());
+    EXPECT_TRUE(final_particles(a) == final_particles(b)) << "the final states differ";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, PairwiseRuns,
+    ::testing::Values(
+        Case{"default_2d", "scenes/dam_break_obstacle_2d.toml",
+             {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01"}},
+        Case{"modern_2d", "scenes/dam_break_obstacle_2d_modern.toml",
+             {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01"}},
+        Case{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.05", "output_interval=0.05"}}),
+    [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+TEST(PairwiseRates, TheDevicePipelineRefusesIt) {
+    RunOptions o = options("pairwise_device");
+    o.device = Device::host;
+    const Scene scene = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"),
+                                   {"particle_spacing=0.01", "end_time=0.01", "neighbours.pair_evaluation=once"});
+    try {
+        run_scene(scene, o);
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("neighbours.pair_evaluation"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(o.output / "run.json"));
+}
+
+TEST(PairwiseRates, AnUnknownModeIsRefusedNamingTheKey) {
+    try {
+        read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), {"neighbours.pair_evaluation=twice"});
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        const std::string w = e.what();
+        EXPECT_NE(w.find("pair_evaluation"), std::string::npos) << w;
+        EXPECT_NE(w.find("once"), std::string::npos) << w;
+    }
+}
+
+}  // namespace
+}  // namespace surge
