@@ -120,11 +120,7 @@ double worst_relative_difference(const std::filesystem::path& a, const std::file
     return worst;
 }
 
-struct Case {
-    const char* name;
-    const char* scene;
-    std::vector<std::string> overrides;
-};
+using Case = test::SceneCase;
 
 class PairwiseRuns : public ::testing::TestWithParam<Case> {};
 
