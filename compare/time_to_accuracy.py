@@ -98,7 +98,7 @@ def markdown(rows):
         sph = (f"{r['sph_run']}, {num(r['sph_wall_s'])} ({r['sph_threads'] or '–'})" if r["sph_run"]
                else "none of the runs")
         md.append(f"| {r['target']} | {r['vof_run']}, {num(r['vof_wall_s'])} ({r['vof_threads'] or '–'}) "
-                  f"| {err(r['vof_error']) if not pct else '–'} | {sph} | {err(r['sph_error'])} "
+                  f"| {err(r['vof_error'])} | {sph} | {err(r['sph_error'])} "
                   f"| {num(r['speedup'], 1, 2)} | {num(r['speedup_core_s'], 1, 2)} "
                   f"| {r['best_sph_run'] or '–'} ({err(r['best_sph_error'])}) |")
     return md

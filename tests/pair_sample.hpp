@@ -28,19 +28,21 @@ struct PairSample {
     bool j_is_boundary;
 };
 
-// The baseline of the founding paper, and the modern preset's terms (Wendland, artificial
-// viscosity, Fourtakas density diffusion, XSPH over fluid only), for h = 1.3 dx at dx = 4 mm.
+// The baseline of the founding paper, and the modern preset's terms (artificial viscosity, Fourtakas
+// density diffusion, XSPH over fluid only) with the Wendland kernel, so that both kernels are sampled;
+// for h = 1.3 dx at dx = 4 mm. (device/device_physics.hpp's ModernPhysics is the preset itself, with the
+// cubic spline: these names are the samples' own.)
 constexpr Real sample_dx = 0.004;
 constexpr Real sample_h = 1.3 * sample_dx;
 
 template <int Dim>
-using BaselinePhysics = Physics<Dim, CubicSpline<Dim>, LaminarViscosityLoShao2002, Off, XsphMonaghan1989, Off>;
+using SampleBaselinePhysics = Physics<Dim, CubicSpline<Dim>, LaminarViscosityLoShao2002, Off, XsphMonaghan1989, Off>;
 template <int Dim>
-using ModernPhysics = Physics<Dim, WendlandC2<Dim>, LaminarViscosityLoShao2002, ArtificialViscosityMonaghan1992,
+using SampleWendlandPhysics = Physics<Dim, WendlandC2<Dim>, LaminarViscosityLoShao2002, ArtificialViscosityMonaghan1992,
                               XsphMonaghan1989, DensityDiffusionFourtakas2019>;
 
 template <int Dim>
-BaselinePhysics<Dim> baseline_physics() {
+SampleBaselinePhysics<Dim> baseline_physics() {
     const Real eta2 = 0.01 * sample_h * sample_h, c0 = 24.0;
     Vec<Dim> g = Vec<Dim>::Zero();
     g[Dim - 1] = -9.81;
@@ -49,7 +51,7 @@ BaselinePhysics<Dim> baseline_physics() {
 }
 
 template <int Dim>
-ModernPhysics<Dim> modern_physics() {
+SampleWendlandPhysics<Dim> modern_physics() {
     const Real eta2 = 0.01 * sample_h * sample_h, c0 = 24.0;
     Vec<Dim> g = Vec<Dim>::Zero();
     g[Dim - 1] = -9.81;

@@ -7,7 +7,6 @@
 #include <omp.h>
 
 #include <cmath>
-#include <sstream>
 
 #include "core/error.hpp"
 #include "pair_sample.hpp"

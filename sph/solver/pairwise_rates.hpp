@@ -8,7 +8,8 @@
 //
 // The terms are Physics::pair and ::density_pair, called for each side, so every contribution is bit for
 // bit the per-particle pass's: only the order of the sums differs. What is saved is the pair's geometry,
-// kernel and gradient on the second side, most of a pair's cost (bench/README.md). Each thread sums into
+// kernel and gradient on the second side: about a fifth of a pair's cost, the terms and their divisions
+// being the rest (bench/README.md). Each thread sums into
 // its own rates (the j side may belong to another thread's particles); they are added up in thread
 // order, so the results are the same on the same thread count and differ by round-off between counts.
 #pragma once
@@ -71,9 +72,6 @@ public:
             }
         }
     }
-
-    // Bytes of the per-thread sums at n particles (solver/resource_check.cpp).
-    static double bytes(Index n, int threads) { return double(n) * threads * sizeof(FluidRates<Dim>); }
 
 private:
     std::vector<std::vector<FluidRates<Dim>>> partial_;  // one per thread

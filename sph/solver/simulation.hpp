@@ -168,7 +168,6 @@ public:
     const TimeStepLimits& limits() const { return limits_; }
     const GhostMaker<Dim>& ghost_maker() const { return ghost_maker_; }
     TimeScheme scheme() const { return scheme_; }
-    PairEvaluation pair_evaluation() const { return pairwise_ ? PairEvaluation::once : PairEvaluation::per_particle; }
     const std::optional<ShepardDensityFilter>& density_filter() const { return density_filter_; }
 
 private:
