@@ -58,6 +58,7 @@ if(SURGE_CUDA)
 endif()
 
 add_subdirectory(sph)
+add_subdirectory(bench)
 
 enable_testing()
 find_package(GTest REQUIRED)
