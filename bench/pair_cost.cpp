@@ -21,18 +21,12 @@
 #include <random>
 #include <vector>
 
-#include "interactions/laminar_viscosity.hpp"
-#include "interactions/xsph.hpp"
-#include "kernels/cubic_spline.hpp"
+#include "device/device_physics.hpp"
 #include "neighbours/cell_list.hpp"
 #include "solver/fluid_rates.hpp"
-#include "solver/physics.hpp"
 
 namespace surge {
 namespace {
-
-template <int Dim>
-using BaselinePhysics = Physics<Dim, CubicSpline<Dim>, LaminarViscosityLoShao2002, Off, XsphMonaghan1989, Off>;
 
 struct Neighbour {
     Index j;
@@ -110,13 +104,18 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
     const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
 
     long candidates = 0, pairs = 0;
+    Index most_candidates = 0;  // of one particle: the compacted list's size
     std::vector<std::vector<Neighbour>> lists(N);
-    for (Index i = 0; i < N; ++i)
+    for (Index i = 0; i < N; ++i) {
+        Index mine = 0;
         nb.source_cells.for_each_candidate(L.x[i], [&](Index j) {
-            ++candidates;
+            ++mine;
             const Real r2 = (L.x[i] - L.x[j]).squaredNorm();
             if (r2 < support2) lists[i].push_back({j, r2});
         });
+        candidates += mine;
+        most_candidates = std::max(most_candidates, mine);
+    }
     for (const auto& l : lists) pairs += static_cast<long>(l.size());
 
     double sink = 0;
@@ -147,7 +146,7 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
     };
     const auto compacted = [&]<RatesOf What> {
         return fastest(repeats, [&] {
-            std::vector<Index> near(4096);
+            std::vector<Index> near(most_candidates);
             for (Index i = 0; i < N; ++i) {
                 const ParticleRef<Dim> pi = particle_ref(L.x[i], L.v[i], L.rho[i], L.p[i]);
                 int k = 0;
@@ -174,13 +173,16 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
     const double per_i = 1e9 / N, per_pair = 1e9 / static_cast<double>(pairs);
     std::printf("%s: %d particles, %.1f candidates and %.1f neighbours (r < 2h, itself included) per particle\n", name, N,
                 double(candidates) / N, double(pairs) / N);
-    std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", "search (candidates, r < 2h test)", t_search * per_i, t_search * per_pair);
-    std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", "full pass (fluid_rates<all>)", t_full * per_i, t_full * per_pair);
-    std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", "density pass (fluid_rates<density>)", t_density * per_i, t_density * per_pair);
-    std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", "terms alone, full", t_terms_full * per_i, t_terms_full * per_pair);
-    std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", "terms alone, density", t_terms_density * per_i, t_terms_density * per_pair);
-    std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", "compacted, full", t_compact_full * per_i, t_compact_full * per_pair);
-    std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", "compacted, density", t_compact_density * per_i, t_compact_density * per_pair);
+    const auto row = [&](const char* what, double t) {
+        std::printf("  %-34s %8.1f ns/particle %7.2f ns/pair\n", what, t * per_i, t * per_pair);
+    };
+    row("search (candidates, r < 2h test)", t_search);
+    row("full pass (fluid_rates<all>)", t_full);
+    row("density pass (fluid_rates<density>)", t_density);
+    row("terms alone, full", t_terms_full);
+    row("terms alone, density", t_terms_density);
+    row("compacted, full", t_compact_full);
+    row("compacted, density", t_compact_density);
     volatile double kept = sink;  // the loops' results are used, so none of them is optimised away
     (void)kept;
 }
@@ -189,14 +191,16 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
 }  // namespace surge
 
 int main(int argc, char** argv) {
-    const int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
-    if (repeats < 1) {
-        std::fprintf(stderr, "surge_pair_cost: repeats must be a positive integer, got '%s'\n", argv[1]);
+    char* end = nullptr;
+    const long repeats = argc > 1 ? std::strtol(argv[1], &end, 10) : 5;
+    if (argc > 2 || repeats < 1 || repeats > 1000 || (argc > 1 && *end != '\0')) {
+        std::fprintf(stderr, "usage: surge_pair_cost [REPEATS]: REPEATS a whole number from 1 to 1000 (default 5)\n");
         return 2;
     }
     omp_set_num_threads(1);
-    std::printf("one thread, fastest of %d repeats\n", repeats);
-    surge::report<2>("2D, default scene's block at dx = 1.3 mm", {112, 224}, 0.0013, repeats);
-    surge::report<3>("3D, tall_column_3d's block at dx = 12.5 mm", {32, 32, 36}, 0.0125, repeats);
+    const int r = static_cast<int>(repeats);
+    std::printf("one thread, fastest of %d repeats\n", r);
+    surge::report<2>("2D, default scene's block at dx = 1.3 mm", {112, 224}, 0.0013, r);
+    surge::report<3>("3D, tall_column_3d's block at dx = 12.5 mm", {32, 32, 36}, 0.0125, r);
     return 0;
 }
