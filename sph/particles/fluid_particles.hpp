@@ -10,6 +10,25 @@
 
 namespace surge {
 
+// Element k of a becomes a[order[k]]. Every per-particle array follows the fluid's sort with it.
+template <class T>
+void reorder(std::vector<T>& a, const std::vector<Index>& order) {
+    std::vector<T> sorted(a.size());
+    const Index n = static_cast<Index>(order.size());
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < n; ++k) sorted[k] = a[order[k]];
+    a.swap(sorted);
+}
+
+// Keeps the elements with keep[i] true, in order.
+template <class T>
+void retain(std::vector<T>& a, const std::vector<char>& keep) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (keep[i]) a[n++] = a[i];
+    a.resize(n);
+}
+
 template <int Dim>
 struct FluidParticles {
     std::vector<Vec<Dim>> x;   // position [m]
@@ -39,46 +58,24 @@ struct FluidParticles {
 
     // Keeps the particles with keep[i] true, in order.
     void keep_only(const std::vector<char>& keep) {
-        Index n = 0;
-        for (Index i = 0; i < size(); ++i) {
-            if (!keep[i]) continue;
-            x[n] = x[i];
-            v[n] = v[i];
-            rho[n] = rho[i];
-            p[n] = p[i];
-            m[n] = m[i];
-            id[n] = id[i];
-            free_surface[n] = free_surface[i];
-            ++n;
-        }
-        x.resize(n);
-        v.resize(n);
-        rho.resize(n);
-        p.resize(n);
-        m.resize(n);
-        id.resize(n);
-        free_surface.resize(n);
+        retain(x, keep);
+        retain(v, keep);
+        retain(rho, keep);
+        retain(p, keep);
+        retain(m, keep);
+        retain(id, keep);
+        retain(free_surface, keep);
     }
 
     // Reorders every array so that particle k becomes order[k].
     void permute(const std::vector<Index>& order) {
-        apply(x, order);
-        apply(v, order);
-        apply(rho, order);
-        apply(p, order);
-        apply(m, order);
-        apply(id, order);
-        apply(free_surface, order);
-    }
-
-private:
-    template <class T>
-    static void apply(std::vector<T>& a, const std::vector<Index>& order) {
-        std::vector<T> sorted(a.size());
-        const Index n = static_cast<Index>(order.size());
-#pragma omp parallel for schedule(static)
-        for (Index k = 0; k < n; ++k) sorted[k] = a[order[k]];
-        a.swap(sorted);
+        reorder(x, order);
+        reorder(v, order);
+        reorder(rho, order);
+        reorder(p, order);
+        reorder(m, order);
+        reorder(id, order);
+        reorder(free_surface, order);
     }
 };
 
