@@ -20,6 +20,7 @@ add_executable(surge_tests
   test_device_pipeline.cpp
   test_pairwise_rates.cpp
   test_bad_input.cpp
+  test_time_schemes.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_include_directories(surge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

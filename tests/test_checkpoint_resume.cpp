@@ -72,6 +72,10 @@ INSTANTIATE_TEST_SUITE_P(
         test::SceneCase{"plain_pc", "tests/scenes/plain_dam_break_2d.toml", {"end_time=0.08"}},
         // Verlet (its saved a^{n+1}), obstacle, pressure and force sensors
         test::SceneCase{"default_verlet", "scenes/dam_break_obstacle_2d.toml", {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01"}},
+        // two-step Verlet (v, rho and dt of the step before, first-order steps every 40 across both
+        // interruptions)
+        test::SceneCase{"default_two_step", "scenes/dam_break_obstacle_2d.toml",
+                   {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "time_stepping.scheme=two_step_verlet"}},
         // Adami walls (dummies rebuilt from the checkpoint), Fourtakas diffusion, a Shepard filter every 7 steps
         test::SceneCase{"modern_shepard", "scenes/dam_break_obstacle_2d_modern.toml",
                    {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "density_reinitialisation.every=7"}},

@@ -210,6 +210,10 @@ TEST(DevicePipeline, RefusesWhatItDoesNotRunBeforeTouchingAnyFile) {
     const Scene wendland = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), {"kernel.type=wendland_c2"});
     EXPECT_NE(refusal(wendland, options("pipeline_refused_wendland", Device::host)).find("kernel.type"), std::string::npos);
 
+    const Scene two_step = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), {"time_stepping.scheme=two_step_verlet"});
+    const std::string scheme = refusal(two_step, options("pipeline_refused_two_step", Device::host));
+    EXPECT_NE(scheme.find("key 'time_stepping.scheme'"), std::string::npos) << scheme;
+
     const Scene plain = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"));
     EXPECT_NE(refusal(plain, options("pipeline_refused_fp32", Device::cpu, Precision::fp32)).find("--precision fp32"),
               std::string::npos);

@@ -68,6 +68,21 @@ TEST(SceneErrors, ValidSceneReads) {
     EXPECT_FALSE(z.physics.xsph_epsilon.has_value());  // epsilon = 0: off as well
     const Scene pc = read_scene(write_scene("valid_pc", valid), {"time_stepping.scheme=predictor_corrector"});
     EXPECT_EQ(pc.time_stepping.scheme, TimeScheme::predictor_corrector);
+    const Scene two = read_scene(write_scene("valid_two_step", valid), {"time_stepping.scheme=two_step_verlet"});
+    EXPECT_EQ(two.time_stepping.scheme, TimeScheme::two_step_verlet);
+    EXPECT_EQ(two.time_stepping.euler_every, 40);
+    const Scene every = read_scene(write_scene("valid_two_step_every", valid),
+                                   {"time_stepping.scheme=two_step_verlet", "time_stepping.euler_every=25"});
+    EXPECT_EQ(every.time_stepping.euler_every, 25);
+}
+
+TEST(SceneErrors, EulerStepsBelongToTheTwoStepVerletOnly) {
+    const std::string twice = std::string(valid) + "[time_stepping]\nscheme = \"verlet\"\neuler_every = 40\n";
+    const std::string m = error_of("euler_verlet", twice);
+    EXPECT_TRUE(std::regex_search(m, std::regex("euler_verlet\\.toml:\\d+: key 'time_stepping\\.euler_every'"))) << m;
+    EXPECT_NE(m.find("only with scheme = \"two_step_verlet\""), std::string::npos) << m;
+    const std::string zero = error_of("euler_zero", std::string(valid) + "[time_stepping]\nscheme = \"two_step_verlet\"\neuler_every = 0\n");
+    EXPECT_NE(zero.find("key 'time_stepping.euler_every': expected a number of steps >= 1"), std::string::npos) << zero;
 }
 
 TEST(SceneErrors, UnknownKeyNamesFileLineKeyAndTheKnownKeys) {

@@ -19,11 +19,14 @@ std::optional<std::string> device_refusal(const Scene& scene, const RunOptions& 
     if (scene.neighbours.pair_evaluation != PairEvaluation::per_particle)
         return where + "key 'neighbours.pair_evaluation': the device pipeline evaluates per particle (one thread per "
                        "particle, no write conflicts); \"once\" is the CPU engine's";
+    if (scene.time_stepping.scheme == TimeScheme::two_step_verlet)
+        return where + "key 'time_stepping.scheme': the device pipeline runs \"verlet\" and \"predictor_corrector\"; "
+                       "\"two_step_verlet\" is the CPU engine's";
     const PhysicsChoice& ph = scene.physics;
     const char* supported = "the device pipeline runs the paper's baseline ([kernel] type = \"cubic_spline\", [viscosity] "
                             "model = \"lo_shao_2002\", [xsph], no artificial viscosity or density diffusion) and the "
                             "modern preset (the same with [artificial_viscosity] model = \"monaghan_1992\" and "
-                            "[density_diffusion] model = \"fourtakas_2019\"), with any walls, time scheme and density filter";
+                            "[density_diffusion] model = \"fourtakas_2019\"), with any walls and density filter";
     if (ph.kernel != KernelKind::cubic_spline) return where + "key 'kernel.type': " + supported;
     if (ph.viscosity != ViscosityKind::lo_shao_2002) return where + "key 'viscosity.model': " + supported;
     if (!ph.xsph_epsilon) return where + "key 'xsph': " + supported;

@@ -16,6 +16,8 @@
 // than device/device_physics.hpp's are refused (device_refusal).
 #pragma once
 
+#include <stdexcept>
+
 #include <array>
 #include <optional>
 #include <limits>
@@ -57,6 +59,8 @@ public:
         : scheme_(host.scheme()), filter_(host.density_filter()), phys_(host.physics()), grid_(host.grid()),
           ghosts_(host.ghost_maker()),
           sources_(host.dummies(), host.dummy_volume(), host.physics().gravity) {
+        if (scheme_ == TimeScheme::two_step_verlet)
+            throw std::logic_error("the device pipeline has no two-step Verlet (device_refusal should have refused it)");
         Backend::upload(wall_x_, host.walls().x);
         Backend::upload(wall_body_, host.walls().body);
         Backend::upload(wall_cell_start_, host.wall_cells().cell_start());

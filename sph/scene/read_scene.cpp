@@ -143,9 +143,14 @@ void read_physics(TableReader& top, Scene& s) {
         w->finish();
     }
     if (auto t = top.table("time_stepping")) {
-        s.time_stepping.scheme = t->word_or("scheme", {"predictor_corrector", "verlet"}, "verlet") == "verlet"
-                                     ? TimeScheme::verlet
-                                     : TimeScheme::predictor_corrector;
+        const std::string scheme = t->word_or("scheme", {"predictor_corrector", "verlet", "two_step_verlet"}, "verlet");
+        s.time_stepping.scheme = scheme == "verlet"            ? TimeScheme::verlet
+                                 : scheme == "two_step_verlet" ? TimeScheme::two_step_verlet
+                                                               : TimeScheme::predictor_corrector;
+        if (t->has("euler_every") && s.time_stepping.scheme != TimeScheme::two_step_verlet)
+            t->fail("euler_every", "only with scheme = \"two_step_verlet\" (the other schemes take no first-order steps)");
+        s.time_stepping.euler_every = t->integer_or("euler_every", s.time_stepping.euler_every);
+        require(s.time_stepping.euler_every >= 1, *t, "euler_every", "expected a number of steps >= 1");
         s.time_stepping.courant = t->number_or("courant", "-", s.time_stepping.courant);
         s.time_stepping.force = t->number_or("force", "-", s.time_stepping.force);
         s.time_stepping.viscous = t->number_or("viscous", "-", s.time_stepping.viscous);

@@ -105,8 +105,9 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts, Checkpoint* 
             using P = Physics<Dim, std::decay_t<decltype(k)>, std::decay_t<decltype(v)>, std::decay_t<decltype(a)>,
                               std::decay_t<decltype(x)>, std::decay_t<decltype(d)>>;
             P phys{k, v, a, x, d, eos, lj, gravity};
-            Simulation<P> sim(phys, std::move(init), ghosts, limits, scene.time_stepping.scheme, density_filter,
-                             scene.neighbours.pair_evaluation);
+            Simulation<P> sim(phys, std::move(init), ghosts, limits,
+                              TimeSchemeChoice{scene.time_stepping.scheme, scene.time_stepping.euler_every}, density_filter,
+                              scene.neighbours.pair_evaluation);
             if (opts.device != Device::cpu) {
                 // The device pipeline is compiled apart (solver/run_on_device.cpp), for its physics only.
                 if constexpr (on_device<P>) return run_on_device(std::move(sim), scene, opts, ctx, resume);

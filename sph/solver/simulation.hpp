@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// One WCSPH simulation: state, neighbour structures and the time step, one of two schemes
-// (both second order, two rate evaluations per step; dt from the limits at time n):
+// One WCSPH simulation: state, neighbour structures and the time step, one of three schemes
+// (dt from the limits at time n):
 //
 // predictor_corrector (Monaghan 1989; the SPHysics scheme), for phi = x, v, rho:
 //   phi^{n+1/2} = phi^n + dt/2 F(phi^n)             (x moves with the XSPH velocity)
@@ -18,6 +18,12 @@
 //   v^{n+1}   = v^{n+1/2} + dt/2 a(x^{n+1}, rho^{n+1})
 // Symplectic for the acoustic pair (rho, v): oscillations keep their energy for w dt < 2. The
 // velocity-dependent terms (viscosity, XSPH) in a(x^{n+1}, ...) see v^{n+1/2}.
+//
+// two_step_verlet (Verlet 1967, DualSPHysics' default), one rate evaluation per step where the two
+// above take two (solver/two_step_verlet.hpp):
+//   x^{n+1} = x^n + dt_n (v^n + dv_XSPH^n) + dt_n^2/2 a^n
+//   phi^{n+1} = phi^{n-1} + (dt_{n-1} + dt_n) F(phi^n)     for phi = v, rho
+// with the first-order phi^{n+1} = phi^n + dt_n F(phi^n) on the first step and every N-th.
 //
 // p = p(rho) from the equation of state after each density update. An optional density filter
 // (solver/density_reinitialisation.hpp) replaces rho every N steps, after the positions of the step
@@ -42,6 +48,7 @@
 #include "solver/phase_times.hpp"
 #include "solver/source_assembly.hpp"
 #include "solver/state_updates.hpp"
+#include "solver/two_step_verlet.hpp"
 
 namespace surge {
 
@@ -51,10 +58,9 @@ public:
     static constexpr int Dim = PhysicsT::dim;
 
     Simulation(const PhysicsT& phys, InitialState<Dim> init, GhostMaker<Dim> ghosts, TimeStepLimits limits,
-               TimeScheme scheme = TimeScheme::predictor_corrector,
-               std::optional<ShepardDensityFilter> density_filter = std::nullopt,
+               TimeSchemeChoice scheme = {}, std::optional<ShepardDensityFilter> density_filter = std::nullopt,
                PairEvaluation pairs = PairEvaluation::per_particle)
-        : scheme_(scheme), density_filter_(density_filter),
+        : scheme_(scheme.kind), euler_every_(scheme.euler_every), density_filter_(density_filter),
           pairwise_(pairs == PairEvaluation::once ? std::optional<PairwiseRates<PhysicsT>>(std::in_place) : std::nullopt),
           phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           dummies_(std::move(init.dummies)), dummy_volume_(init.dummy_volume), ghost_maker_(std::move(ghosts)), limits_(limits) {
@@ -70,6 +76,7 @@ public:
         walls_ = std::move(sorted);
         wall_cells_.build(grid_, walls_.x);
         for (Index i = 0; i < fluid_.size(); ++i) fluid_.p[i] = phys_.eos.pressure(fluid_.rho[i]);
+        if (scheme_ == TimeScheme::two_step_verlet) history_ = TwoStepHistory<Dim>{fluid_.v, fluid_.rho, 0.0};
         sort_fluid();
     }
 
@@ -86,10 +93,11 @@ public:
         refresh();
         bounds_ = time_step_bounds(limits_, extremes(fluid_, rates_n_));
         const Real dt = bounds_.dt();
-        if (scheme_ == TimeScheme::verlet)
-            verlet_step(dt);
-        else
-            predictor_corrector_step(dt);
+        switch (scheme_) {
+            case TimeScheme::verlet: verlet_step(dt); break;
+            case TimeScheme::two_step_verlet: two_step_verlet_step(dt); break;
+            case TimeScheme::predictor_corrector: predictor_corrector_step(dt); break;
+        }
         time_ += dt;
         ++steps_;
         return dt;
@@ -101,24 +109,27 @@ public:
         const auto timed = times_.time(Phase::sort);
         fluid_cells_.build(grid_, fluid_.x);
         fluid_.permute(fluid_cells_.order());
+        if (history_) history_->permute(fluid_cells_.order());
         fluid_cells_.adopt_sorted();
     }
 
     // Drops the particles with keep[i] false (splashes that left an open tank).
     void remove_particles(const std::vector<char>& keep) {
         fluid_.keep_only(keep);
+        if (history_) history_->keep_only(keep);
         sort_fluid();
         fresh_ = false;
     }
 
     // The state a checkpoint holds (io/archive.hpp), enough for the next step to be the one the
     // uninterrupted run takes. The rates are kept when the state has them (Verlet's a^{n+1} was
-    // evaluated with v^{n+1/2}, which is gone); ghosts, sources and cell lists are rebuilt from the
-    // positions, as a step builds them.
+    // evaluated with v^{n+1/2}, which is gone), and so is the two-step Verlet's step before; ghosts,
+    // sources and cell lists are rebuilt from the positions, as a step builds them.
     template <class A>
     void archive(A& a) {
         a(time_, steps_, fresh_, bounds_, fluid_);
         if (fresh_) a(rates_n_);
+        if (history_) a(*history_);
         if constexpr (A::reading) rebuild_neighbours();
     }
 
@@ -228,6 +239,16 @@ private:
         fresh_ = true;
     }
 
+    void two_step_verlet_step(Real dt) {
+        {
+            const auto timed = times_.time(Phase::integrate);
+            two_step_update(phys_.eos, fluid_, *history_, rates_n_, dt, steps_ % euler_every_ == 0);
+        }
+        sort_fluid();
+        if (filter_due()) reinitialise_density();
+        fresh_ = false;
+    }
+
     // The step being taken is the filter's N-th.
     bool filter_due() const { return density_filter_ && (steps_ + 1) % density_filter_->every == 0; }
 
@@ -287,6 +308,7 @@ private:
     }
 
     TimeScheme scheme_;
+    int euler_every_;
     std::optional<ShepardDensityFilter> density_filter_;
     std::optional<PairwiseRates<PhysicsT>> pairwise_;  // set: each fluid pair evaluated once
     PhysicsT phys_;
@@ -308,6 +330,7 @@ private:
     SourceAssembly<Dim> sources_;
     std::vector<FluidRates<Dim>> rates_n_;
     std::vector<FluidRates<Dim>> rates_half_;
+    std::optional<TwoStepHistory<Dim>> history_;  // two_step_verlet only: v, rho and dt of the step before
     std::vector<Real> filtered_rho_;
     PhaseTimes times_;
     Real time_ = 0;
