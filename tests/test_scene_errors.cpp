@@ -205,6 +205,16 @@ TEST(StartupWarnings, NameEachParameterOutsideItsSafeRange) {
     EXPECT_TRUE(has("Mach number")) << ::testing::PrintToString(w);
     EXPECT_TRUE(has("h/dx = 2.5")) << ::testing::PrintToString(w);
     EXPECT_FALSE(has("obstacle 'block' is")) << "0.1 m / 0.02 m = 5 spacings across";
+    EXPECT_FALSE(has("two_step_verlet"));
+
+    auto two_step_warned = [&](const std::vector<std::string>& sets) {
+        const auto v = startup_warnings(read_scene(write_scene("warn_two_step", valid), sets), {1.3 * 0.01, c0, H});
+        return std::any_of(v.begin(), v.end(), [](const std::string& m) { return m.find("\"two_step_verlet\" with neither") != std::string::npos; });
+    };
+    EXPECT_TRUE(two_step_warned({"time_stepping.scheme=two_step_verlet"}));
+    EXPECT_FALSE(two_step_warned({"time_stepping.scheme=two_step_verlet", "artificial_viscosity.alpha=0.01"}));
+    EXPECT_FALSE(two_step_warned({"time_stepping.scheme=two_step_verlet", "density_diffusion.delta=0.1"}));
+    EXPECT_TRUE(two_step_warned({"time_stepping.scheme=two_step_verlet", "artificial_viscosity.alpha=0"}));
 }
 
 }  // namespace

@@ -70,6 +70,24 @@ TEST(Stability, StillWaterKeepsItsEnergyWithVerletAndGainsWithThePredictorCorrec
     for (double m : verlet.mass) EXPECT_EQ(m, verlet.mass.front());
 }
 
+// The two-step Verlet's first-order steps amplify undamped oscillations, so with the paper's terms 3 s
+// of still water gain energy (measured +13 %), and with alpha = 0.01 they do not (measured +7e-7):
+// why the scheme warns without dissipation (stability/README.md).
+TEST(Stability, TwoStepVerletKeepsStillWaterOnlyWithDissipation) {
+    const std::string scene = "stability/still_water_2d.toml";
+    const std::vector<std::string> sets = {"end_time=3", "output_interval=0.1", "time_stepping.scheme=two_step_verlet"};
+    std::vector<std::string> damped_sets = sets;
+    damped_sets.push_back("artificial_viscosity.alpha=0.01");
+    const EnergyRecord undamped = run_and_read(scene, "stab_still_two_step", sets);
+    const EnergyRecord damped = run_and_read(scene, "stab_still_two_step_av", damped_sets);
+    ASSERT_GE(damped.t.size(), 30u);
+    EXPECT_LT(damped.rise(), 1e-5);
+    EXPECT_GT(undamped.rise(), 1e-2) << "the control: without dissipation the first-order steps should add energy";
+    RecordProperty("energy_rise_two_step", std::to_string(undamped.rise()));
+    RecordProperty("energy_rise_two_step_alpha_0_01", std::to_string(damped.rise()));
+    for (double m : damped.mass) EXPECT_EQ(m, damped.mass.front());
+}
+
 // Case 2, the first 0.6 s (collapse and the impact on the far wall at 0.25 s): the run survives;
 // without XSPH the total energy never rises above its start (measured: 0); XSPH (epsilon = 0.5, the
 // paper's baseline) adds energy in the impact (measured +1.9 %), the source of the wall-impact

@@ -45,6 +45,14 @@ std::vector<std::string> startup_warnings(const Scene& s, const StartupFacts& f)
                     w.push_back("obstacle '" + o.name + "' leaves a gap of " + fmt(gap / dx) + " spacings to the tank wall in " +
                                 axis[a] + " (fewer than " + std::to_string(min_particles_across) + ")");
         }
+    // Its first-order steps amplify an undamped oscillation (solver/two_step_verlet.hpp); the paper's
+    // nu alone does not damp the acoustic modes they feed.
+    const bool viscous = s.physics.artificial_viscosity && s.physics.artificial_viscosity->alpha > 0;
+    if (s.time_stepping.scheme == TimeScheme::two_step_verlet && !viscous &&
+        s.physics.density_diffusion == DensityDiffusionKind::none)
+        w.push_back("time_stepping.scheme = \"two_step_verlet\" with neither artificial viscosity nor density diffusion: "
+                    "its first-order steps feed undamped acoustic oscillations (still water gained 13 % of its energy "
+                    "in 3 s, stability/README.md); add [artificial_viscosity] alpha = 0.01 or use \"verlet\"");
     const double dt0 = s.time_stepping.courant * f.h / f.c0;
     const double steps = s.end_time / dt0;
     if (steps > 1e7)
