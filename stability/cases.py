@@ -23,6 +23,7 @@ RHO0 = 1000.0  # [kg/m^3]
 MODELS = {
     "baseline": [],
     "predictor-corrector": ["time_stepping.scheme=predictor_corrector"],
+    "two-step Verlet": ["time_stepping.scheme=two_step_verlet"],
     "artificial viscosity 0.01": ["artificial_viscosity.alpha=0.01"],
     "delta-SPH 0.1": ["density_diffusion.delta=0.1"],
     "no tension": ["equation_of_state.negative_pressure=zero"],
@@ -31,6 +32,9 @@ MODELS = {
     # walls (the Adami walls of the modern scenes cannot be switched on by --set)
     "modern terms": ["density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01",
                      "xsph.neighbours=fluid"],
+    # DualSPHysics' combination: its default time scheme with dissipating terms
+    "modern terms, two-step Verlet": ["density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01",
+                                      "xsph.neighbours=fluid", "time_stepping.scheme=two_step_verlet"],
     "as written": [],  # a scene that already declares its model (the *_modern.toml presets)
 }
 ALL_MODELS = [m for m in MODELS if m != "as written"]
@@ -115,13 +119,13 @@ CASES = [
     Case("dam break, 100 across (dx = 1.46 mm)", "scenes/dam_break_obstacle_2d.toml",
          ["particle_spacing=0.001461"], models=["baseline", "no XSPH", "modern terms"]),
     Case("dam break inviscid (nu = 0, no AV)", "scenes/dam_break_obstacle_2d.toml",
-         ["water.kinematic_viscosity=0"], models=["baseline", "predictor-corrector", "delta-SPH 0.1"]),
+         ["water.kinematic_viscosity=0"], models=["baseline", "predictor-corrector", "two-step Verlet", "delta-SPH 0.1"]),
     Case("wall impact, 5 s, closed tank", "scenes/wall_impact_2d.toml",
          ["end_time=5", "tank.open_top=false"], criteria=conservation),
     Case("still water 2D, 20 s, Adami walls", "tests/scenes/still_water_adami_2d.toml", ["end_time=20"],
-         models=["modern terms"], criteria=still_water(depth=0.2, sensor_depth=0.15)),
+         models=["modern terms", "modern terms, two-step Verlet"], criteria=still_water(depth=0.2, sensor_depth=0.15)),
     Case("wall impact, 5 s, closed tank, modern preset", "scenes/wall_impact_2d_modern.toml",
-         ["end_time=5", "tank.open_top=false"], models=["as written"], criteria=conservation),
+         ["end_time=5", "tank.open_top=false"], models=["as written", "two-step Verlet"], criteria=conservation),
     Case("tall column 3D, 20 mm", "scenes/tall_column_3d.toml", models=["baseline"]),
     Case("tall column 3D, 13.3 mm", "scenes/tall_column_3d.toml", ["particle_spacing=0.0133"],
          models=["baseline"]),
