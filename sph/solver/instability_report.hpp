@@ -17,7 +17,8 @@ namespace surge {
 inline double total_energy(const Diagnostics& d) { return d.kinetic_energy + d.potential_energy + d.elastic_energy; }
 
 // How far the total energy has risen above its start: a scheme that gains energy (XSPH, the
-// predictor-corrector without dissipation; stability/README.md) ends in one of the guard rails' failures.
+// predictor-corrector or the two-step Verlet without dissipation; stability/README.md) ends in one of
+// the guard rails' failures.
 template <int Dim>
 std::string energy_history(const FluidParticles<Dim>& f, const DiagnosticsParams& params, std::optional<double> initial) {
     if (!initial || *initial == 0) return "";
@@ -26,8 +27,8 @@ std::string energy_history(const FluidParticles<Dim>& f, const DiagnosticsParams
     s.precision(3);
     s << "\n  total energy (kinetic + potential + elastic) " << (rise >= 0 ? "+" : "") << 100 * rise << " % of its start";
     if (rise > 0.01)
-        s << ": the run gained energy before it failed (sources: XSPH, or the predictor-corrector "
-             "without dissipation; stability/README.md)";
+        s << ": the run gained energy before it failed (sources: XSPH, or the predictor-corrector or the "
+             "two-step Verlet without dissipation; stability/README.md)";
     return s.str();
 }
 
