@@ -67,7 +67,7 @@ struct PhysicsChoice {
 
 struct TimeStepping {
     TimeScheme scheme = TimeScheme::verlet;
-    int euler_every = 40;   // two_step_verlet: a first-order step every N steps [-]
+    int euler_every = TimeSchemeChoice{}.euler_every;  // two_step_verlet: a first-order step every N steps [-]
     double courant = 0.2;   // dt <= courant h / (c0 + max|v|)
     double force = 0.25;    // dt <= force sqrt(h / max|a|)
     double viscous = 0.125; // dt <= viscous h^2 / nu
