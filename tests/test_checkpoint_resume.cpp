@@ -76,6 +76,13 @@ INSTANTIATE_TEST_SUITE_P(
         // interruptions)
         test::SceneCase{"default_two_step", "scenes/dam_break_obstacle_2d.toml",
                    {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "time_stepping.scheme=two_step_verlet"}},
+        // Verlet lists (their build positions kept, the rows rebuilt from them), pairs once, a small skin
+        // for builds between and across the interruptions; the modern preset's Adami dummies beside them
+        test::SceneCase{"default_lists_once", "scenes/dam_break_obstacle_2d.toml",
+                   {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "neighbours.search=verlet_lists",
+                    "neighbours.skin=0.05", "neighbours.pair_evaluation=once"}},
+        test::SceneCase{"modern_lists", "scenes/dam_break_obstacle_2d_modern.toml",
+                   {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "neighbours.search=verlet_lists"}},
         // Adami walls (dummies rebuilt from the checkpoint), Fourtakas diffusion, a Shepard filter every 7 steps
         test::SceneCase{"modern_shepard", "scenes/dam_break_obstacle_2d_modern.toml",
                    {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "density_reinitialisation.every=7"}},

@@ -214,6 +214,10 @@ TEST(DevicePipeline, RefusesWhatItDoesNotRunBeforeTouchingAnyFile) {
     const std::string scheme = refusal(two_step, options("pipeline_refused_two_step", Device::host));
     EXPECT_NE(scheme.find("key 'time_stepping.scheme'"), std::string::npos) << scheme;
 
+    const Scene lists = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), {"neighbours.search=verlet_lists"});
+    const std::string search = refusal(lists, options("pipeline_refused_lists", Device::host));
+    EXPECT_NE(search.find("key 'neighbours.search'"), std::string::npos) << search;
+
     const Scene plain = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"));
     EXPECT_NE(refusal(plain, options("pipeline_refused_fp32", Device::cpu, Precision::fp32)).find("--precision fp32"),
               std::string::npos);

@@ -85,6 +85,22 @@ TEST(SceneErrors, EulerStepsBelongToTheTwoStepVerletOnly) {
     EXPECT_NE(zero.find("key 'time_stepping.euler_every': expected a number of steps >= 1"), std::string::npos) << zero;
 }
 
+TEST(SceneErrors, TheSkinBelongsToVerletListsAndIsAFractionOfTheSupport) {
+    const Scene lists = read_scene(write_scene("valid_lists", valid), {"neighbours.search=verlet_lists", "neighbours.skin=0.25"});
+    EXPECT_EQ(lists.neighbours.search, NeighbourSearch::verlet_lists);
+    EXPECT_EQ(lists.neighbours.skin, 0.25);
+    const std::string cells = error_of("skin_cells", std::string(valid) + "[neighbours]\nskin = 0.1\n");
+    EXPECT_TRUE(std::regex_search(cells, std::regex("skin_cells\\.toml:\\d+: key 'neighbours\\.skin'"))) << cells;
+    EXPECT_NE(cells.find("only with search = \"verlet_lists\""), std::string::npos) << cells;
+    for (const char* bad : {"0.0", "-0.1", "1.5"}) {
+        const std::string m = error_of("skin_range", std::string(valid) + "[neighbours]\nsearch = \"verlet_lists\"\nskin = " + bad + "\n");
+        EXPECT_NE(m.find("key 'neighbours.skin': expected 0 < skin <= 1"), std::string::npos) << bad << ": " << m;
+    }
+    const std::string word = error_of("search_word", std::string(valid) + "[neighbours]\nsearch = \"octree\"\n");
+    EXPECT_NE(word.find("neighbours.search"), std::string::npos) << word;
+    EXPECT_NE(word.find("verlet_lists"), std::string::npos) << word;
+}
+
 TEST(SceneErrors, UnknownKeyNamesFileLineKeyAndTheKnownKeys) {
     const std::string m = error_of("unknown", "particle_spaceing = 0.01\n" + std::string(valid));
     EXPECT_TRUE(std::regex_search(m, std::regex("unknown\\.toml:1: unknown key 'particle_spaceing'"))) << m;

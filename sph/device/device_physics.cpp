@@ -19,6 +19,9 @@ std::optional<std::string> device_refusal(const Scene& scene, const RunOptions& 
     if (scene.neighbours.pair_evaluation != PairEvaluation::per_particle)
         return where + "key 'neighbours.pair_evaluation': the device pipeline evaluates per particle (one thread per "
                        "particle, no write conflicts); \"once\" is the CPU engine's";
+    if (scene.neighbours.search != NeighbourSearch::cells)
+        return where + "key 'neighbours.search': the device pipeline searches its cell lists at every pass; "
+                       "\"verlet_lists\" is the CPU engine's";
     if (scene.time_stepping.scheme == TimeScheme::two_step_verlet)
         return where + "key 'time_stepping.scheme': the device pipeline runs \"verlet\" and \"predictor_corrector\"; "
                        "\"two_step_verlet\" is the CPU engine's";

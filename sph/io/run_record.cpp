@@ -51,8 +51,9 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& r) {
           << "  \"threads\": " << r.threads << ",\n"
           << "  \"device\": " << quoted(r.device) << ",\n"
           << "  \"precision\": " << quoted(r.precision) << ",\n"
-          << "  \"peak_memory_kb\": " << r.peak_memory_kb << ",\n"
-          << "  \"status\": " << quoted(r.status) << ",\n";
+          << "  \"peak_memory_kb\": " << r.peak_memory_kb << ",\n";
+        if (r.neighbour_list_builds) f << "  \"neighbour_list_builds\": " << *r.neighbour_list_builds << ",\n";
+        f << "  \"status\": " << quoted(r.status) << ",\n";
         if (!r.stop_reason.empty()) f << "  \"stop_reason\": " << quoted(r.stop_reason) << ",\n";
         f << "  \"segments\": " << r.segments << ",\n";
         if (r.checkpoint_time_s) f << "  \"checkpoint_time_s\": " << *r.checkpoint_time_s << ",\n";

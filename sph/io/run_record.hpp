@@ -24,6 +24,7 @@ struct RunRecord {
     std::string device = "cpu";      // where the steps ran: "cpu", "cuda" or "host" (the device pipeline on the CPU)
     std::string precision = "fp64";  // the pair arithmetic
     long peak_memory_kb = 0;
+    std::optional<long> neighbour_list_builds;  // [neighbours] search = "verlet_lists": builds in this segment
     std::string status = "running";  // "running", "completed", "unstable" or "interrupted"
     std::string stop_reason;         // why it is unstable or interrupted
     int segments = 1;                // 1 + the times it was resumed

@@ -163,6 +163,14 @@ void read_physics(TableReader& top, Scene& s) {
         s.neighbours.pair_evaluation = nb->word_or("pair_evaluation", {"per_particle", "once"}, "per_particle") == "once"
                                            ? PairEvaluation::once
                                            : PairEvaluation::per_particle;
+        s.neighbours.search = nb->word_or("search", {"cells", "verlet_lists"}, "cells") == "verlet_lists"
+                                  ? NeighbourSearch::verlet_lists
+                                  : NeighbourSearch::cells;
+        if (nb->has("skin") && s.neighbours.search != NeighbourSearch::verlet_lists)
+            nb->fail("skin", "only with search = \"verlet_lists\" (the cell search has no lists to keep)");
+        s.neighbours.skin = nb->number_or("skin", "-", s.neighbours.skin);
+        require(s.neighbours.skin > 0 && s.neighbours.skin <= 1, *nb, "skin",
+                "expected 0 < skin <= 1, a fraction of the support radius 2h");
         nb->finish();
     }
 }

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "integrate/time_scheme.hpp"
-#include "neighbours/pair_evaluation.hpp"
+#include "neighbours/neighbour_search.hpp"
 
 namespace surge {
 
@@ -75,6 +75,8 @@ struct TimeStepping {
 
 struct NeighbourOptions {
     PairEvaluation pair_evaluation = PairEvaluation::per_particle;
+    NeighbourSearch search = NeighbourSearch::cells;
+    double skin = NeighbourChoice{}.skin;  // verlet_lists: fraction of the support radius 2h [-]
 };
 
 struct SurgeFrontSpec {

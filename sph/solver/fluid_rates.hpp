@@ -101,9 +101,9 @@ SURGE_HD void add_pair(const PhysicsT& phys, FluidRates<Dim, T>& acc, const Pair
 }
 
 // The Type I wall force and gravity, which every full rate pass adds after the kernel sums.
-template <class PhysicsT, class T, int Dim = PhysicsT::dim>
-SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb,
-                                    FluidRates<Dim, T>& acc) {
+// NB: a Neighbourhood or a ListedNeighbourhood (their wall_x and wall_cells).
+template <class PhysicsT, class T, class NB, int Dim = PhysicsT::dim>
+SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const NB& nb, FluidRates<Dim, T>& acc) {
     nb.wall_cells.for_each_candidate(i.x, [&](Index j) {
         const Vec<Dim> r_ij = i.x - nb.wall_x[j];
         const Real r2 = r_ij.squaredNorm();
@@ -114,19 +114,37 @@ SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>
     acc.dv_dt += in_arithmetic<T>(phys.gravity);
 }
 
+// Source j's terms added to acc when it lies within the support (r2 = |r_ij|^2 < support2).
+template <RatesOf What, class PhysicsT, class T, int Dim = PhysicsT::dim>
+SURGE_HD void add_source(const PhysicsT& phys, const ParticleRef<Dim>& i, const SourceView<Dim>& s, Index j, Real support2,
+                         FluidRates<Dim, T>& acc) {
+    const Vec<Dim> r_ij = i.x - s.x[j];
+    const Real r2 = r_ij.squaredNorm();
+    if (r2 >= support2) return;
+    add_pair<What>(phys, acc, make_pair(phys, i, source_of<T>(s, j), in_arithmetic<T>(r_ij), T(r2)));
+}
+
 // The loop body of every rate pass, in arithmetic T: positions and r_ij are formed in Real, so a pair's
 // geometry keeps its digits however far from the origin it is, and the pair terms then run in T.
 template <class PhysicsT, RatesOf What = RatesOf::all, class T = Real, int Dim = PhysicsT::dim>
 SURGE_HD FluidRates<Dim, T> fluid_rates(const PhysicsT& phys, const ParticleRef<Dim>& i, const Neighbourhood<Dim>& nb) {
     FluidRates<Dim, T> acc;
     const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
-    nb.source_cells.for_each_candidate(i.x, [&](Index j) {
-        const Vec<Dim> r_ij = i.x - nb.sources.x[j];
-        const Real r2 = r_ij.squaredNorm();
-        if (r2 >= support2) return;
-        const Pair<Dim, T> q = make_pair(phys, i, source_of<T>(nb.sources, j), in_arithmetic<T>(r_ij), T(r2));
-        add_pair<What>(phys, acc, q);
-    });
+    nb.source_cells.for_each_candidate(i.x, [&](Index j) { add_source<What>(phys, i, nb.sources, j, support2, acc); });
+    if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, i, nb, acc);
+    return acc;
+}
+
+// The same over Verlet lists: row i's fluid neighbours, then the ghosts and dummies near i (the sums
+// in another order than the cell pass's, the same pairs while the lists hold).
+template <class PhysicsT, RatesOf What = RatesOf::all, class T = Real, int Dim = PhysicsT::dim>
+SURGE_HD FluidRates<Dim, T> fluid_rates(const PhysicsT& phys, Index i_slot, const ParticleRef<Dim>& i,
+                                        const ListedNeighbourhood<Dim>& nb) {
+    FluidRates<Dim, T> acc;
+    const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
+    for (Index n = nb.row_start[i_slot]; n < nb.row_start[i_slot + 1]; ++n)
+        add_source<What>(phys, i, nb.sources, nb.neighbours[n], support2, acc);
+    nb.boundary_cells.for_each_candidate(i.x, [&](Index k) { add_source<What>(phys, i, nb.sources, nb.n_fluid + k, support2, acc); });
     if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, i, nb, acc);
     return acc;
 }

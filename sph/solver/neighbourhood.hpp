@@ -36,6 +36,19 @@ struct Neighbourhood {
     CellRanges<Dim> wall_cells;
 };
 
+// The same over Verlet lists (solver/verlet_lists.hpp, solver/listed_sources.hpp): fluid i's fluid
+// neighbours are its row's slots, its ghosts and dummies are found in the boundary's cells.
+template <int Dim>
+struct ListedNeighbourhood {
+    SourceView<Dim> sources;   // fluid slots [0, n_fluid), then the boundary's
+    const Index* row_start;    // fluid i's row: neighbours[row_start[i] .. row_start[i + 1])
+    const Index* neighbours;
+    Index n_fluid;
+    CellRanges<Dim> boundary_cells;  // its slot k is the block's n_fluid + k
+    const Vec<Dim>* wall_x;
+    CellRanges<Dim> wall_cells;
+};
+
 template <int Dim>
 Neighbourhood<Dim> neighbourhood_of(const SourceBlock<Dim>& sources, const CellList<Dim>& source_cells,
                                     const WallParticles<Dim>& walls, const CellList<Dim>& wall_cells) {

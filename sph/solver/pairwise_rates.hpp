@@ -33,6 +33,48 @@ public:
                   const std::vector<Index>& origin, std::vector<FluidRates<Dim>>& rates) {
         const Index n = f.size();
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
+        run<What>(phys, f, nb, rates, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
+            nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
+                const Index j = origin[k];
+                const bool fluid = j < n;
+                if (fluid && j <= i) return;  // the pair is i's partner's; the self pair adds nothing
+                const Vec<Dim> r_ij = pi.x - nb.sources.x[k];
+                const Real r2 = r_ij.squaredNorm();
+                if (r2 >= support2) return;
+                const Pair<Dim> q = make_pair(phys, pi, nb.sources, k, r_ij, r2);
+                add_pair<What>(phys, acc, q);
+                if (fluid) add_pair<What>(phys, mine[j], swapped(q, m_i));
+            });
+        });
+    }
+
+    // The same over Verlet lists whose rows hold j > i only (solver/verlet_lists.hpp); the ghosts and
+    // dummies near i act on i alone.
+    template <RatesOf What>
+    void evaluate(const PhysicsT& phys, const FluidParticles<Dim>& f, const ListedNeighbourhood<Dim>& nb,
+                  std::vector<FluidRates<Dim>>& rates) {
+        const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
+        run<What>(phys, f, nb, rates, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
+            for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
+                const Index j = nb.neighbours[e];
+                const Vec<Dim> r_ij = pi.x - nb.sources.x[j];
+                const Real r2 = r_ij.squaredNorm();
+                if (r2 >= support2) continue;
+                const Pair<Dim> q = make_pair(phys, pi, nb.sources, j, r_ij, r2);
+                add_pair<What>(phys, acc, q);
+                add_pair<What>(phys, mine[j], swapped(q, m_i));
+            }
+            nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.sources, nb.n_fluid + k, support2, acc); });
+        });
+    }
+
+private:
+    // pairs(i, p_i, m_i, acc, mine) adds i's pairs to acc and their j sides to this thread's `mine`;
+    // then the threads' sums are added up in thread order, with the walls and gravity.
+    template <RatesOf What, class NB, class Pairs>
+    void run(const PhysicsT& phys, const FluidParticles<Dim>& f, const NB& nb, std::vector<FluidRates<Dim>>& rates,
+             Pairs&& pairs) {
+        const Index n = f.size();
         partial_.resize(omp_get_max_threads());
         rates.resize(n);
 #pragma omp parallel
@@ -41,20 +83,8 @@ public:
             mine.assign(n, FluidRates<Dim>{});
 #pragma omp for schedule(static)
             for (Index i = 0; i < n; ++i) {
-                const ParticleRef<Dim> pi = particle_ref(f, i);
-                const Real m_i = f.m[i];
                 FluidRates<Dim> acc = mine[i];  // what this thread's partners j < i gave i already
-                nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
-                    const Index j = origin[k];
-                    const bool fluid = j < n;
-                    if (fluid && j <= i) return;  // the pair is i's partner's; the self pair adds nothing
-                    const Vec<Dim> r_ij = pi.x - nb.sources.x[k];
-                    const Real r2 = r_ij.squaredNorm();
-                    if (r2 >= support2) return;
-                    const Pair<Dim> q = make_pair(phys, pi, nb.sources, k, r_ij, r2);
-                    add_pair<What>(phys, acc, q);
-                    if (fluid) add_pair<What>(phys, mine[j], swapped(q, m_i));
-                });
+                pairs(i, particle_ref(f, i), f.m[i], acc, mine);
                 mine[i] = acc;
             }
             const int threads = omp_get_num_threads();
@@ -73,7 +103,6 @@ public:
         }
     }
 
-private:
     std::vector<std::vector<FluidRates<Dim>>> partial_;  // one per thread
 };
 

@@ -30,6 +30,14 @@
 
 namespace surge {
 
+// Verlet-list builds so far (0 without lists, and for the device pipeline, which has none).
+template <class Sim>
+long first_list_builds(const Sim& sim) {
+    if constexpr (requires { sim.verlet_lists(); })
+        if (const auto* lists = sim.verlet_lists()) return lists->builds();
+    return 0;
+}
+
 template <class Sim>
 class RunLoop {
 public:
@@ -243,6 +251,8 @@ private:
         rec.device = name_of(opts_.device);
         rec.precision = name_of(opts_.precision);
         rec.peak_memory_kb = peak_memory_kb();
+        if constexpr (requires { sim_.verlet_lists(); })
+            if (const auto* lists = sim_.verlet_lists()) rec.neighbour_list_builds = lists->builds() - first_builds_;
         rec.status = status;
         rec.stop_reason = reason;
         rec.segments = progress_.segments;
@@ -283,6 +293,18 @@ private:
                               "neighbours per fluid particle at the end (itself included, within 2h): %.2f, of them fluid %.2f\n",
                               nb.mean, nb.mean_fluid);
                 *opts_.log << b << std::flush;
+                if constexpr (requires { sim_.verlet_lists(); })
+                    if (const auto* lists = sim_.verlet_lists()) {
+                        const long steps = r.steps - first_step_;
+                        std::snprintf(b, sizeof b,
+                                      "Verlet lists: built %ld times in %ld steps (every %.1f steps), skin %.3g m, "
+                                      "%.1f entries per row, %.1f MB\n",
+                                      lists->builds() - first_builds_, steps,
+                                      lists->builds() > first_builds_ ? double(steps) / (lists->builds() - first_builds_) : 0.0,
+                                      lists->skin(), lists->list().rows() ? double(lists->list().size()) / lists->list().rows() : 0.0,
+                                      lists->list().bytes() / 1e6);
+                        *opts_.log << b << std::flush;
+                    }
             }
         }
         return r;
@@ -299,6 +321,7 @@ private:
     bool checkpoint_due_ = false;
     std::optional<double> checkpoint_time_;
     long first_step_ = sim_.steps();  // of this segment
+    long first_builds_ = first_list_builds(sim_);
 };
 
 }  // namespace surge

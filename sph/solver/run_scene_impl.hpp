@@ -107,7 +107,7 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts, Checkpoint* 
             P phys{k, v, a, x, d, eos, lj, gravity};
             Simulation<P> sim(phys, std::move(init), ghosts, limits,
                               TimeSchemeChoice{scene.time_stepping.scheme, scene.time_stepping.euler_every}, density_filter,
-                              scene.neighbours.pair_evaluation);
+                              NeighbourChoice{scene.neighbours.pair_evaluation, scene.neighbours.search, scene.neighbours.skin});
             if (opts.device != Device::cpu) {
                 // The device pipeline is compiled apart (solver/run_on_device.cpp), for its physics only.
                 if constexpr (on_device<P>) return run_on_device(std::move(sim), scene, opts, ctx, resume);

@@ -25,6 +25,10 @@
 //   phi^{n+1} = phi^{n-1} + (dt_{n-1} + dt_n) F(phi^n)     for phi = v, rho
 // with the first-order phi^{n+1} = phi^n + dt_n F(phi^n) on the first step and every N-th.
 //
+// Neighbours: by the cell lists at every pass, the fluid sorted into cell order each step; or by
+// Verlet lists with a skin ([neighbours] search = "verlet_lists", solver/verlet_lists.hpp), the fluid
+// sorted only when they are built again.
+//
 // p = p(rho) from the equation of state after each density update. An optional density filter
 // (solver/density_reinitialisation.hpp) replaces rho every N steps, after the positions of the step
 // are final and before the rates of the new state are evaluated.
@@ -39,16 +43,18 @@
 #include "boundaries/wall_pressure_adami.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
-#include "neighbours/pair_evaluation.hpp"
+#include "neighbours/neighbour_search.hpp"
 #include "solver/density_reinitialisation.hpp"
 #include "solver/escape_check.hpp"
 #include "solver/fluid_rates.hpp"
 #include "solver/initial_state.hpp"
+#include "solver/listed_sources.hpp"
 #include "solver/pairwise_rates.hpp"
 #include "solver/phase_times.hpp"
 #include "solver/source_assembly.hpp"
 #include "solver/state_updates.hpp"
 #include "solver/two_step_verlet.hpp"
+#include "solver/verlet_lists.hpp"
 
 namespace surge {
 
@@ -59,13 +65,17 @@ public:
 
     Simulation(const PhysicsT& phys, InitialState<Dim> init, GhostMaker<Dim> ghosts, TimeStepLimits limits,
                TimeSchemeChoice scheme = {}, std::optional<ShepardDensityFilter> density_filter = std::nullopt,
-               PairEvaluation pairs = PairEvaluation::per_particle)
+               NeighbourChoice neighbours = {})
         : scheme_(scheme.kind), euler_every_(scheme.euler_every), density_filter_(density_filter),
-          pairwise_(pairs == PairEvaluation::once ? std::optional<PairwiseRates<PhysicsT>>(std::in_place) : std::nullopt),
+          pairwise_(neighbours.pairs == PairEvaluation::once ? std::optional<PairwiseRates<PhysicsT>>(std::in_place) : std::nullopt),
           phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           dummies_(std::move(init.dummies)), dummy_volume_(init.dummy_volume), ghost_maker_(std::move(ghosts)), limits_(limits) {
         wall_pressure_.gravity = phys_.gravity;
-        grid_ = CellGrid<Dim>::covering(init.domain.lo, init.domain.hi, phys_.kernel.support_radius());
+        const Real support = phys_.kernel.support_radius();
+        if (neighbours.search == NeighbourSearch::verlet_lists)
+            lists_.emplace(support, neighbours.skin * support, neighbours.pairs == PairEvaluation::once);
+        // Cells for the lists' radius: a search of radius 2h over a list built skin / 2 ago still finds all.
+        grid_ = CellGrid<Dim>::covering(init.domain.lo, init.domain.hi, lists_ ? lists_->list_radius() : support);
         // Wall particles never move: sort them into cell order once.
         wall_cells_.build(grid_, walls_.x);
         WallParticles<Dim> sorted;
@@ -104,8 +114,9 @@ public:
     }
 
     // Keeps the fluid arrays in cell order, so neighbour loops read memory in sequence;
-    // fluid_cells() then indexes the fluid arrays directly.
+    // fluid_cells() then indexes the fluid arrays directly. Verlet lists keep the order of their build.
     void sort_fluid() {
+        if (lists_ && lists_->valid()) return;
         const auto timed = times_.time(Phase::sort);
         fluid_cells_.build(grid_, fluid_.x);
         fluid_.permute(fluid_cells_.order());
@@ -117,6 +128,7 @@ public:
     void remove_particles(const std::vector<char>& keep) {
         fluid_.keep_only(keep);
         if (history_) history_->keep_only(keep);
+        if (lists_) lists_->invalidate();
         sort_fluid();
         fresh_ = false;
     }
@@ -130,6 +142,7 @@ public:
         a(time_, steps_, fresh_, bounds_, fluid_);
         if (fresh_) a(rates_n_);
         if (history_) a(*history_);
+        if (lists_) a(*lists_);
         if constexpr (A::reading) rebuild_neighbours();
     }
 
@@ -168,6 +181,7 @@ public:
     long steps() const { return steps_; }
     bool fresh() const { return fresh_; }  // rates(), sources() and ghosts belong to the current state
     Index ghost_count() const { return ghosts_.size(); }
+    const VerletLists<Dim>* verlet_lists() const { return lists_ ? &*lists_ : nullptr; }  // null: cells
     // Rates, ghosts and sources of the current state (valid after refresh()).
     const std::vector<FluidRates<Dim>>& rates() const { return rates_n_; }
     const SourceBlock<Dim>& sources() const { return sources_.block(); }
@@ -185,7 +199,13 @@ private:
     // The fluid's cell list from its positions (already in cell order), and, for a fresh state, its
     // ghosts and sources.
     void rebuild_neighbours() {
-        fluid_cells_.build(grid_, fluid_.x);
+        if (lists_ && lists_->valid()) {
+            // The fluid is in the cell order of the lists' build, and its cell list is that build's.
+            fluid_cells_.build(grid_, lists_->built_at());
+            lists_->rebuild(fluid_cells_.ranges());
+        } else {
+            fluid_cells_.build(grid_, fluid_.x);
+        }
         if (fresh_) {
             make_ghosts(fluid_);
             gather_sources(fluid_);
@@ -271,6 +291,7 @@ private:
     // Rates of every fluid particle of state f (What = density: d rho/dt and XSPH only).
     template <RatesOf What = RatesOf::all>
     void evaluate(const FluidParticles<Dim>& f, std::vector<FluidRates<Dim>>& rates) {
+        if (lists_) return evaluate_listed<What>(f, rates);
         make_ghosts(f);
         gather_sources(f);
         const auto timed = times_.time(Phase::pairs);
@@ -281,6 +302,46 @@ private:
         if (pairwise_) return pairwise_->template evaluate<What>(phys, f, nb, sources_.cells().order(), rates);
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) rates[i] = fluid_rates<PhysicsT, What>(phys, particle_ref(f, i), nb);
+    }
+
+    // The same over Verlet lists. f is fluid_ or half_, which a new build sorts (with what follows the fluid's order).
+    template <RatesOf What>
+    void evaluate_listed(const FluidParticles<Dim>& f, std::vector<FluidRates<Dim>>& rates) {
+        ensure_lists(f);
+        make_ghosts(f);
+        // Measurements read the combined block of the state a step ends in; the dummies' pressure comes from it.
+        if (&f == &fluid_ || !dummies_.x.empty()) gather_sources(f);
+        {
+            const auto timed = times_.time(Phase::sources);
+            listed_.gather(grid_, f, ghosts_, dummies_, sources_.block(), [&](Index w) { return sources_.dummy_slot(w); });
+        }
+        const auto timed = times_.time(Phase::pairs);
+        const NeighbourList<Dim>& list = lists_->list();
+        const ListedNeighbourhood<Dim> nb{view_of(listed_.block()), list.row_start(),    list.neighbours(),
+                                          listed_.n_fluid(),        listed_.boundary_cells().ranges(), walls_.x.data(),
+                                          wall_cells_.ranges()};
+        const Index n = f.size();
+        rates.resize(n);
+        const PhysicsT& phys = phys_;
+        if (pairwise_) return pairwise_->template evaluate<What>(phys, f, nb, rates);
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) rates[i] = fluid_rates<PhysicsT, What>(phys, i, particle_ref(f, i), nb);
+    }
+
+    // Builds the lists again when f has moved too far from their build: the fluid (and the half state,
+    // the two-step history and the rates, which share its order) sorted into cell order of f first.
+    void ensure_lists(const FluidParticles<Dim>& f) {
+        if (lists_->hold_for(f.x)) return;
+        const auto timed = times_.time(Phase::lists);
+        const bool in_half = &f == &half_;
+        fluid_cells_.build(grid_, f.x);
+        const std::vector<Index>& order = fluid_cells_.order();
+        fluid_.permute(order);
+        if (in_half) half_.permute(order);
+        if (history_) history_->permute(order);
+        if (rates_n_.size() == order.size()) reorder(rates_n_, order);
+        fluid_cells_.adopt_sorted();
+        lists_->build(f.x, fluid_cells_.ranges());
     }
 
     void make_ghosts(const FluidParticles<Dim>& f) {
@@ -311,6 +372,8 @@ private:
     int euler_every_;
     std::optional<ShepardDensityFilter> density_filter_;
     std::optional<PairwiseRates<PhysicsT>> pairwise_;  // set: each fluid pair evaluated once
+    std::optional<VerletLists<Dim>> lists_;            // set: [neighbours] search = "verlet_lists"
+    ListedSources<Dim> listed_;
     PhysicsT phys_;
     FluidParticles<Dim> fluid_;
     FluidParticles<Dim> half_;

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// [neighbours] search = "verlet_lists": the fluid's neighbour lists with a skin (neighbours/neighbour_list.hpp),
+// kept from one build while every fluid particle stays within skin / 2 of where it was then:
+//
+//   build at x^b:  row i = { fluid j : |x_i^b - x_j^b| < 2h + skin },  the fluid sorted into cell order of x^b
+//   a rate pass at x:  if max_i |x_i - x_i^b| >= skin / 2, build again at x;  else read the rows
+//
+// Between builds the fluid is not re-sorted and its cell list is x^b's; the cell grid is made for a
+// search radius of 2h + skin, so every search of radius 2h over that list (measurements, the wall
+// pressure, the density filter) still finds all its particles at the moved positions. Ghosts and wall
+// dummies are not listed: their set changes with the fluid's positions, so they are searched by
+// cells at every pass (solver/listed_sources.hpp).
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "neighbours/neighbour_list.hpp"
+
+namespace surge {
+
+template <int Dim>
+class VerletLists {
+public:
+    // support = 2h [m]; skin [m] > 0; half: rows hold j > i only (pairs evaluated once).
+    VerletLists(Real support, Real skin, bool half) : support_(support), skin_(skin), half_(half) {}
+
+    Real list_radius() const { return support_ + skin_; }  // [m], also the cell grid's search radius
+    Real skin() const { return skin_; }
+    bool half() const { return half_; }
+    bool valid() const { return valid_; }
+    void invalidate() { valid_ = false; }
+    long builds() const { return builds_; }
+
+    // True while the lists stand for positions x: built for as many particles, none moved skin / 2 since.
+    bool hold_for(const std::vector<Vec<Dim>>& x) const {
+        if (!valid_ || x.size() != x_built_.size()) return false;
+        const Index n = static_cast<Index>(x.size());
+        Real moved2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+        for (Index i = 0; i < n; ++i) moved2 = std::max(moved2, (x[i] - x_built_[i]).squaredNorm());
+        return moved2 < 0.25 * skin_ * skin_;
+    }
+
+    // Rows for positions x, stored in the cell order `cells` indexes.
+    void build(const std::vector<Vec<Dim>>& x, const CellRanges<Dim>& cells) {
+        x_built_ = x;
+        rebuild(cells);
+        valid_ = true;
+        ++builds_;
+    }
+
+    // The rows of the last build again (after a checkpoint restored x^b): the same rows, no build counted.
+    void rebuild(const CellRanges<Dim>& cells) {
+        const Index n = static_cast<Index>(x_built_.size());
+        if (half_) list_.build(x_built_.data(), n, cells, list_radius(), [](Index i, Index j) { return j > i; });
+        else list_.build(x_built_.data(), n, cells, list_radius(), [](Index, Index) { return true; });
+    }
+
+    const NeighbourList<Dim>& list() const { return list_; }
+    const std::vector<Vec<Dim>>& built_at() const { return x_built_; }  // x^b, in the fluid's order
+
+    // A checkpoint keeps x^b: a resumed run builds the same rows from it and rebuilds when the
+    // uninterrupted run would.
+    template <class A>
+    void archive(A& a) {
+        a(valid_, x_built_);
+    }
+
+private:
+    Real support_, skin_;
+    bool half_;
+    bool valid_ = false;
+    long builds_ = 0;
+    std::vector<Vec<Dim>> x_built_;
+    NeighbourList<Dim> list_;
+};
+
+}  // namespace surge

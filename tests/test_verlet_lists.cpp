@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// [neighbours] search = "verlet_lists" (neighbours/neighbour_list.hpp, solver/verlet_lists.hpp): the rows
+// are exactly the pairs within the list radius (an N^2 oracle); the lists stand until a particle has
+// moved skin / 2; whole runs agree with the cell search to round-off, with builds along the way, and
+// differ from it (the mode really switches); the same thread count repeats a run exactly.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <regex>
+
+#include "neighbours/cell_list.hpp"
+#include "neighbours/neighbour_list.hpp"
+#include "scene/scene.hpp"
+#include "solver/run_scene.hpp"
+#include "solver/verlet_lists.hpp"
+#include "support/csv.hpp"
+#include "support/paths.hpp"
+#include "support/run_files.hpp"
+
+namespace surge {
+namespace {
+
+// n random positions in the unit box, sorted into the cell order of a grid for `radius`, with its list.
+template <int Dim>
+std::vector<Vec<Dim>> sorted_cloud(int n, unsigned seed, Real radius, CellList<Dim>& cells) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<Real> u(0.0, 1.0);
+    std::vector<Vec<Dim>> x(n);
+    for (auto& p : x)
+        for (int a = 0; a < Dim; ++a) p[a] = u(rng);
+    const auto grid = CellGrid<Dim>::covering(Vec<Dim>::Zero(), Vec<Dim>::Ones(), radius);
+    cells.build(grid, x);
+    std::vector<Vec<Dim>> sorted;
+    for (Index k : cells.order()) sorted.push_back(x[k]);
+    cells.build(grid, sorted);
+    return sorted;
+}
+
+template <int Dim>
+void expect_rows_are_the_oracles(bool half) {
+    const Real radius = Dim == 2 ? 0.13 : 0.16;  // about 37 (2D) and 34 (3D) neighbours inside the box
+    CellList<Dim> cells;
+    const auto x = sorted_cloud<Dim>(Dim == 2 ? 700 : 2000, 7, radius, cells);
+    NeighbourList<Dim> list;
+    const Index n = static_cast<Index>(x.size());
+    list.build(x.data(), n, cells.ranges(), radius, [&](Index i, Index j) { return !half || j > i; });
+    ASSERT_EQ(list.rows(), n);
+    long pairs = 0;
+    for (Index i = 0; i < n; ++i) {
+        std::vector<Index> row(list.neighbours() + list.row_start()[i], list.neighbours() + list.row_start()[i + 1]);
+        std::sort(row.begin(), row.end());
+        std::vector<Index> oracle;
+        for (Index j = 0; j < n; ++j)
+            if ((x[i] - x[j]).norm() < radius && (!half || j > i)) oracle.push_back(j);
+        ASSERT_EQ(row, oracle) << "row " << i;
+        pairs += static_cast<long>(oracle.size());
+    }
+    EXPECT_GT(pairs, 5L * n) << "the cloud is too sparse to test anything";
+}
+
+TEST(NeighbourList, RowsAreTheNSquaredOraclesPairs2D) { expect_rows_are_the_oracles<2>(false); }
+TEST(NeighbourList, RowsAreTheNSquaredOraclesPairs3D) { expect_rows_are_the_oracles<3>(false); }
+TEST(NeighbourList, HalfRowsHoldTheLaterPartnerOnly2D) { expect_rows_are_the_oracles<2>(true); }
+TEST(NeighbourList, HalfRowsHoldTheLaterPartnerOnly3D) { expect_rows_are_the_oracles<3>(true); }
+
+TEST(NeighbourList, TheSameRowsOnAnyThreadCount) {
+    CellList<3> cells;
+    const auto x = sorted_cloud<3>(900, 3, 0.13, cells);
+    auto rows = [&](int threads) {
+        const int before = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        NeighbourList<3> list;
+        list.build(x.data(), static_cast<Index>(x.size()), cells.ranges(), 0.13, [](Index, Index) { return true; });
+        omp_set_num_threads(before);
+        return std::vector<Index>(list.neighbours(), list.neighbours() + list.size());
+    };
+    EXPECT_EQ(rows(1), rows(2));
+}
+
+TEST(VerletLists, StandUntilAParticleHasMovedHalfTheSkin) {
+    const Real support = 0.1, skin = 0.02;
+    VerletLists<2> lists(support, skin, false);
+    EXPECT_DOUBLE_EQ(lists.list_radius(), 0.12);
+    CellList<2> cells;
+    auto x = sorted_cloud<2>(200, 5, lists.list_radius(), cells);
+    EXPECT_FALSE(lists.hold_for(x)) << "before any build";
+    lists.build(x, cells.ranges());
+    EXPECT_TRUE(lists.hold_for(x));
+    auto moved = x;
+    moved[17][0] += 0.499 * skin;
+    EXPECT_TRUE(lists.hold_for(moved));
+    moved[17][0] = x[17][0] + 0.501 * skin;
+    EXPECT_FALSE(lists.hold_for(moved));
+    moved = x;
+    moved[3] += Vec<2>(0.3, 0.4) * skin;  // |d| = skin / 2 exactly
+    EXPECT_FALSE(lists.hold_for(moved));
+    moved.pop_back();
+    EXPECT_FALSE(lists.hold_for(moved)) << "a particle removed";
+    lists.invalidate();
+    EXPECT_FALSE(lists.hold_for(x));
+    EXPECT_EQ(lists.builds(), 1);
+}
+
+RunOptions options(const std::string& name) {
+    RunOptions o;
+    o.output = test::fresh_output(name);
+    o.write_particles = true;  // the final particles file holds the state to the bit (the CSVs print 9 digits)
+    o.build_id = "test-build";
+    return o;
+}
+
+std::filesystem::path run(const std::string& name, const char* scene, std::vector<std::string> overrides, int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const RunOptions o = options(name);
+    run_scene(read_scene(test::source(scene), overrides), o);
+    omp_set_num_threads(before);
+    return o.output;
+}
+
+std::string final_particles(const std::filesystem::path& run) {
+    return test::read_file(run / "particles" / "particles_000001.vtp");
+}
+
+long list_builds(const std::filesystem::path& run) {
+    std::smatch m;
+    const std::string json = test::read_file(run / "run.json");
+    return std::regex_search(json, m, std::regex("\"neighbour_list_builds\": (\\d+)")) ? std::stol(m[1]) : -1;
+}
+
+// Largest |a - b| of every measurement column, relative to the column's largest |value|.
+double worst_relative_difference(const std::filesystem::path& a, const std::filesystem::path& b) {
+    double worst = 0;
+    for (const auto& [name, text] : test::measurements(b)) {
+        const test::Table x = test::read_csv(a / "measurements" / name);
+        const test::Table y = test::read_csv(b / "measurements" / name);
+        EXPECT_EQ(x.header, y.header) << name;
+        for (std::size_t c = 1; c < y.header.size() && c < x.header.size(); ++c) {
+            const auto &u = x.columns[c], &w = y.columns[c];
+            EXPECT_EQ(u.size(), w.size()) << name << " " << y.header[c];
+            double scale = 0, diff = 0;
+            for (std::size_t r = 0; r < std::min(u.size(), w.size()); ++r) {
+                if (std::isnan(u[r]) != std::isnan(w[r])) return INFINITY;
+                if (std::isnan(w[r])) continue;
+                scale = std::max(scale, std::abs(w[r]));
+                diff = std::max(diff, std::abs(u[r] - w[r]));
+            }
+            if (scale > 0) worst = std::max(worst, diff / scale);
+        }
+    }
+    return worst;
+}
+
+using Case = test::SceneCase;
+
+class VerletListRuns : public ::testing::TestWithParam<Case> {};
+
+// About 100 steps, sampled every step: round-off has not yet grown into the flow's chaos. A skin of
+// 1 % of 2h is outrun within a few steps, so a build missed shows as a missing pair.
+TEST_P(VerletListRuns, AgreeWithTheCellSearchToRoundOffWhileBuildingAgain) {
+    const Case& c = GetParam();
+    for (int threads : {1, 2}) {
+        const std::string tag = std::string(c.name) + "_t" + std::to_string(threads);
+        const auto ref = run("lists_ref_" + tag, c.scene, c.overrides, threads);
+        for (const char* skin : {"0.01", "0.1"}) {
+            auto o = c.overrides;
+            o.push_back("neighbours.search=verlet_lists");
+            o.push_back(std::string("neighbours.skin=") + skin);
+            const auto lists = run("lists_" + tag + "_" + skin, c.scene, o, threads);
+            ASSERT_FALSE(final_particles(ref).empty()) << tag;
+            EXPECT_TRUE(final_particles(lists) != final_particles(ref)) << "the search did not switch (" << tag << ")";
+            EXPECT_LT(worst_relative_difference(lists, ref), 1e-9) << tag << " skin " << skin;
+            EXPECT_GE(list_builds(lists), std::string(skin) == "0.01" ? 5 : 1) << tag << " skin " << skin;
+        }
+        auto once = c.overrides;
+        once.push_back("neighbours.search=verlet_lists");
+        once.push_back("neighbours.pair_evaluation=once");
+        const auto pairs_once = run("lists_once_" + tag, c.scene, once, threads);
+        EXPECT_LT(worst_relative_difference(pairs_once, ref), 1e-9) << tag << " pairs once";
+    }
+    EXPECT_EQ(list_builds(run("lists_none_" + std::string(c.name), c.scene, c.overrides, 1)), -1)
+        << "run.json names list builds of a run without lists";
+}
+
+TEST_P(VerletListRuns, RepeatExactlyOnTheSameThreadCount) {
+    const Case& c = GetParam();
+    auto o = c.overrides;
+    o.push_back("neighbours.search=verlet_lists");
+    const auto a = run(std::string("lists_a_") + c.name, c.scene, o, 2);
+    const auto b = run(std::string("lists_b_") + c.name, c.scene, o, 2);
+    EXPECT_TRUE(test::measurements(a) == test::measurements(b));
+    ASSERT_FALSE(final_particles(a).empty());
+    EXPECT_TRUE(final_particles(a) == final_particles(b)) << "the final states differ";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, VerletListRuns,
+    ::testing::Values(
+        Case{"default_2d", "scenes/dam_break_obstacle_2d.toml",
+             {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01"}},
+        Case{"modern_2d", "scenes/dam_break_obstacle_2d_modern.toml",
+             {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01"}},
+        Case{"predictor_corrector_2d", "scenes/dam_break_obstacle_2d.toml",
+             {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01", "time_stepping.scheme=predictor_corrector"}},
+        Case{"two_step_2d", "scenes/dam_break_obstacle_2d_modern.toml",
+             {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01", "time_stepping.scheme=two_step_verlet"}},
+        Case{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.05", "output_interval=0.05"}}),
+    [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+}  // namespace
+}  // namespace surge
