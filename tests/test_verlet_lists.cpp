@@ -11,6 +11,9 @@
 #include <random>
 #include <regex>
 
+#include "boundaries/dummy_particles.hpp"
+#include "boundaries/mirror_ghosts.hpp"
+#include "boundaries/solid_distance.hpp"
 #include "neighbours/cell_list.hpp"
 #include "neighbours/neighbour_list.hpp"
 #include "scene/scene.hpp"
@@ -87,7 +90,7 @@ TEST(VerletLists, StandUntilAParticleHasMovedHalfTheSkin) {
     CellList<2> cells;
     auto x = sorted_cloud<2>(200, 5, lists.list_radius(), cells);
     EXPECT_FALSE(lists.hold_for(x)) << "before any build";
-    lists.build(x, cells.ranges());
+    lists.build(x, cells.ranges(), {});
     EXPECT_TRUE(lists.hold_for(x));
     auto moved = x;
     moved[17][0] += 0.499 * skin;
@@ -103,6 +106,57 @@ TEST(VerletLists, StandUntilAParticleHasMovedHalfTheSkin) {
     EXPECT_FALSE(lists.hold_for(x));
     EXPECT_EQ(lists.builds(), 1);
 }
+
+// distance_to_solid(x) bounds the distance from x to every ghost, Adami dummy and Type I wall particle
+// (what lets Verlet lists skip a particle's wall searches): a tank open at the top with an obstacle on
+// its floor and one in the water, fluid particles scattered everywhere in the tank and the splash room.
+template <int Dim>
+void expect_no_wall_source_nearer_than_the_bound() {
+    const Real dx = 0.01, support = 0.026;
+    std::vector<SolidBody<Dim>> bodies(3);
+    bodies[0].name = "tank";
+    bodies[0].box = {Vec<Dim>::Zero(), Vec<Dim>::Constant(0.4)};
+    bodies[0].fluid_inside = true;
+    bodies[0].closed_faces.assign(2 * Dim, true);
+    bodies[0].closed_faces[2 * (Dim - 1) + 1] = false;
+    bodies[1].name = "floor_block";
+    bodies[1].box = {Vec<Dim>::Constant(0.1), Vec<Dim>::Constant(0.2)};
+    bodies[1].box.lo[Dim - 1] = 0.0;
+    bodies[2].name = "thin_plate";
+    bodies[2].box = {Vec<Dim>::Constant(0.25), Vec<Dim>::Constant(0.3)};
+    bodies[2].box.hi[0] = 0.265;  // thinner than the support
+    for (std::size_t b = 1; b < bodies.size(); ++b) {
+        bodies[b].fluid_inside = false;
+        bodies[b].closed_faces.assign(2 * Dim, true);
+    }
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<Real> u(-0.05, 0.55);
+    FluidParticles<Dim> fluid;
+    while (fluid.size() < 4000) {
+        Vec<Dim> p;
+        for (int a = 0; a < Dim; ++a) p[a] = u(rng);
+        if (bodies[1].box.contains(p) || bodies[2].box.contains(p)) continue;
+        fluid.push_back(p, 1000.0, 0.1);
+    }
+    Ghosts<Dim> ghosts;
+    GhostMaker<Dim>{mirror_planes(bodies), support, GhostVelocity::mirrored}.make(fluid, ghosts);
+    std::vector<Vec<Dim>> sources = ghosts.x;
+    for (const auto& w : make_wall_particles(bodies, dx).x) sources.push_back(w);
+    for (const auto& w : make_dummy_particles(bodies, dx, support).x) sources.push_back(w);
+    ASSERT_GT(ghosts.size(), 500);
+    long near = 0;
+    for (Index i = 0; i < fluid.size(); ++i) {
+        const Real bound = distance_to_solid(bodies, fluid.x[i]);
+        Real nearest = INFINITY;
+        for (const auto& s : sources) nearest = std::min(nearest, (fluid.x[i] - s).norm());
+        ASSERT_GE(nearest, bound - 1e-12) << "fluid particle " << i << " at " << fluid.x[i].transpose();
+        near += bound < support;
+    }
+    EXPECT_GT(near, 100);
+}
+
+TEST(VerletLists, NoWallSourceLiesNearerThanTheDistanceToTheSolid2D) { expect_no_wall_source_nearer_than_the_bound<2>(); }
+TEST(VerletLists, NoWallSourceLiesNearerThanTheDistanceToTheSolid3D) { expect_no_wall_source_nearer_than_the_bound<3>(); }
 
 RunOptions options(const std::string& name) {
     RunOptions o;

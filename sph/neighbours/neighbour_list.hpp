@@ -6,12 +6,15 @@
 // most skin; a pass over the rows then skips the cell search and most of the failing distance tests.
 //
 // Built as count -> scan -> scatter over a cell list of the same positions (after Cabana's
-// VerletList): each row counted, the counts scanned into row starts, each row filled in place. Rows
-// are independent, so both passes run in parallel and give the serial result on any thread count.
+// VerletList), with one search: each thread finds a contiguous range of rows into a buffer of its own
+// and counts them, the counts are scanned into row starts, and each buffer is copied into place. The
+// rows do not depend on the thread count.
 #pragma once
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "neighbours/cell_ranges.hpp"
@@ -28,23 +31,29 @@ public:
         const Real radius2 = radius * radius;
         row_start_.resize(n + 1);
         row_start_[0] = 0;
-        auto for_each_neighbour = [&](Index i, auto&& f) {
-            cells.for_each_candidate(x[i], [&](Index j) {
-                if ((x[i] - x[j]).squaredNorm() < radius2 && keep(i, j)) f(j);
-            });
-        };
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            Index count = 0;
-            for_each_neighbour(i, [&](Index) { ++count; });
-            row_start_[i + 1] = count;
-        }
-        for (Index i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
-        neighbours_.resize(row_start_[n]);
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            Index* out = neighbours_.data() + row_start_[i];
-            for_each_neighbour(i, [&](Index j) { *out++ = j; });
+        scratch_.resize(omp_get_max_threads());
+#pragma omp parallel
+        {
+            // Each thread searches a contiguous range of rows once, into its own buffer, and copies it
+            // into place once the rows' starts are known.
+            const int T = omp_get_num_threads(), t = omp_get_thread_num();
+            const Index begin = chunk_begin(n, T, t), end = chunk_begin(n, T, t + 1);
+            std::vector<Index>& mine = scratch_[t];
+            mine.clear();
+            for (Index i = begin; i < end; ++i) {
+                const std::size_t before = mine.size();
+                cells.for_each_candidate(x[i], [&](Index j) {
+                    if ((x[i] - x[j]).squaredNorm() < radius2 && keep(i, j)) mine.push_back(j);
+                });
+                row_start_[i + 1] = static_cast<Index>(mine.size() - before);
+            }
+#pragma omp barrier
+#pragma omp single
+            {
+                for (Index i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
+                neighbours_.resize(row_start_[n]);
+            }
+            std::copy(mine.begin(), mine.end(), neighbours_.begin() + row_start_[begin]);
         }
     }
 
@@ -52,11 +61,20 @@ public:
     Index size() const { return static_cast<Index>(neighbours_.size()); }  // entries in all rows
     const Index* row_start() const { return row_start_.data(); }           // rows() + 1 entries
     const Index* neighbours() const { return neighbours_.data(); }
-    std::size_t bytes() const { return (row_start_.capacity() + neighbours_.capacity()) * sizeof(Index); }
+    std::size_t bytes() const {
+        std::size_t entries = row_start_.capacity() + neighbours_.capacity();
+        for (const auto& s : scratch_) entries += s.capacity();
+        return entries * sizeof(Index);
+    }
 
 private:
+    static Index chunk_begin(Index n, int chunks, int t) {
+        return static_cast<Index>(static_cast<std::int64_t>(n) * t / chunks);
+    }
+
     std::vector<Index> row_start_;
     std::vector<Index> neighbours_;
+    std::vector<std::vector<Index>> scratch_;  // per thread: its rows, before they are copied into place
 };
 
 }  // namespace surge

@@ -101,10 +101,12 @@ SURGE_HD void add_pair(const PhysicsT& phys, FluidRates<Dim, T>& acc, const Pair
 }
 
 // The Type I wall force and gravity, which every full rate pass adds after the kernel sums.
-// NB: a Neighbourhood or a ListedNeighbourhood (their wall_x and wall_cells).
+// NB: a Neighbourhood or a ListedNeighbourhood (their wall_x and wall_cells); near_walls false: i is
+// known to be out of the walls' reach, and only gravity is added.
 template <class PhysicsT, class T, class NB, int Dim = PhysicsT::dim>
-SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const NB& nb, FluidRates<Dim, T>& acc) {
-    nb.wall_cells.for_each_candidate(i.x, [&](Index j) {
+SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const NB& nb, FluidRates<Dim, T>& acc,
+                                    bool near_walls = true) {
+    if (near_walls) nb.wall_cells.for_each_candidate(i.x, [&](Index j) {
         const Vec<Dim> r_ij = i.x - nb.wall_x[j];
         const Real r2 = r_ij.squaredNorm();
         acc.dv_dt += in_arithmetic<T>(phys.wall_force.acceleration(r_ij, r2));
@@ -144,8 +146,9 @@ SURGE_HD FluidRates<Dim, T> fluid_rates(const PhysicsT& phys, Index i_slot, cons
     const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
     for (Index n = nb.row_start[i_slot]; n < nb.row_start[i_slot + 1]; ++n)
         add_source<What>(phys, i, nb.sources, nb.neighbours[n], support2, acc);
-    nb.boundary_cells.for_each_candidate(i.x, [&](Index k) { add_source<What>(phys, i, nb.sources, nb.n_fluid + k, support2, acc); });
-    if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, i, nb, acc);
+    const bool near = nb.near_walls[i_slot];
+    if (near) nb.boundary_cells.for_each_candidate(i.x, [&](Index k) { add_source<What>(phys, i, nb.sources, nb.n_fluid + k, support2, acc); });
+    if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, i, nb, acc, near);
     return acc;
 }
 

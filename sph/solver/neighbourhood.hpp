@@ -4,6 +4,8 @@
 // reads the host's vectors and the device pipeline's arrays alike.
 #pragma once
 
+#include <cstdint>
+
 #include "boundaries/wall_geometry.hpp"
 #include "neighbours/cell_list.hpp"
 #include "neighbours/cell_ranges.hpp"
@@ -44,6 +46,7 @@ struct ListedNeighbourhood {
     const Index* row_start;    // fluid i's row: neighbours[row_start[i] .. row_start[i + 1])
     const Index* neighbours;
     Index n_fluid;
+    const std::uint8_t* near_walls;  // 0: fluid i cannot reach a ghost, dummy or wall particle (skips their searches)
     CellRanges<Dim> boundary_cells;  // its slot k is the block's n_fluid + k
     const Vec<Dim>* wall_x;
     CellRanges<Dim> wall_cells;

@@ -64,11 +64,15 @@ public:
                 add_pair<What>(phys, acc, q);
                 add_pair<What>(phys, mine[j], swapped(q, m_i));
             }
-            nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.sources, nb.n_fluid + k, support2, acc); });
+            if (nb.near_walls[i])
+                nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.sources, nb.n_fluid + k, support2, acc); });
         });
     }
 
 private:
+    static bool near_walls(const Neighbourhood<Dim>&, Index) { return true; }
+    static bool near_walls(const ListedNeighbourhood<Dim>& nb, Index i) { return nb.near_walls[i]; }
+
     // pairs(i, p_i, m_i, acc, mine) adds i's pairs to acc and their j sides to this thread's `mine`;
     // then the threads' sums are added up in thread order, with the walls and gravity.
     template <RatesOf What, class NB, class Pairs>
@@ -97,7 +101,7 @@ private:
                     sum.drho_dt += r.drho_dt;
                     sum.xsph_dv += r.xsph_dv;
                 }
-                if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, particle_ref(f, i), nb, sum);
+                if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, particle_ref(f, i), nb, sum, near_walls(nb, i));
                 rates[i] = sum;
             }
         }

@@ -202,7 +202,7 @@ private:
         if (lists_ && lists_->valid()) {
             // The fluid is in the cell order of the lists' build, and its cell list is that build's.
             fluid_cells_.build(grid_, lists_->built_at());
-            lists_->rebuild(fluid_cells_.ranges());
+            lists_->rebuild(fluid_cells_.ranges(), bodies_);
         } else {
             fluid_cells_.build(grid_, fluid_.x);
         }
@@ -317,8 +317,8 @@ private:
         }
         const auto timed = times_.time(Phase::pairs);
         const NeighbourList<Dim>& list = lists_->list();
-        const ListedNeighbourhood<Dim> nb{view_of(listed_.block()), list.row_start(),    list.neighbours(),
-                                          listed_.n_fluid(),        listed_.boundary_cells().ranges(), walls_.x.data(),
+        const ListedNeighbourhood<Dim> nb{view_of(listed_.block()), list.row_start(), list.neighbours(), listed_.n_fluid(),
+                                          lists_->near_walls(), listed_.boundary_cells().ranges(), walls_.x.data(),
                                           wall_cells_.ranges()};
         const Index n = f.size();
         rates.resize(n);
@@ -341,7 +341,7 @@ private:
         if (history_) history_->permute(order);
         if (rates_n_.size() == order.size()) reorder(rates_n_, order);
         fluid_cells_.adopt_sorted();
-        lists_->build(f.x, fluid_cells_.ranges());
+        lists_->build(f.x, fluid_cells_.ranges(), bodies_);
     }
 
     void make_ghosts(const FluidParticles<Dim>& f) {

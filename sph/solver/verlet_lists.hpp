@@ -9,14 +9,18 @@
 // search radius of 2h + skin, so every search of radius 2h over that list (measurements, the wall
 // pressure, the density filter) still finds all its particles at the moved positions. Ghosts and wall
 // dummies are not listed: their set changes with the fluid's positions, so they are searched by
-// cells at every pass (solver/listed_sources.hpp).
+// cells at every pass (solver/listed_sources.hpp), and only by the particles that were within 2h + skin
+// of the solid at the build (boundaries/solid_distance.hpp): the others cannot reach a wall source
+// before the next build, and skip the wall searches.
 #pragma once
 
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
+#include "boundaries/solid_distance.hpp"
 #include "neighbours/neighbour_list.hpp"
 
 namespace surge {
@@ -44,22 +48,27 @@ public:
         return moved2 < 0.25 * skin_ * skin_;
     }
 
-    // Rows for positions x, stored in the cell order `cells` indexes.
-    void build(const std::vector<Vec<Dim>>& x, const CellRanges<Dim>& cells) {
+    // Rows for positions x, stored in the cell order `cells` indexes, and which particles lie near the
+    // walls of `bodies`.
+    void build(const std::vector<Vec<Dim>>& x, const CellRanges<Dim>& cells, const std::vector<SolidBody<Dim>>& bodies) {
         x_built_ = x;
-        rebuild(cells);
+        rebuild(cells, bodies);
         valid_ = true;
         ++builds_;
     }
 
     // The rows of the last build again (after a checkpoint restored x^b): the same rows, no build counted.
-    void rebuild(const CellRanges<Dim>& cells) {
+    void rebuild(const CellRanges<Dim>& cells, const std::vector<SolidBody<Dim>>& bodies) {
         const Index n = static_cast<Index>(x_built_.size());
+        near_walls_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) near_walls_[i] = distance_to_solid(bodies, x_built_[i]) < list_radius();
         if (half_) list_.build(x_built_.data(), n, cells, list_radius(), [](Index i, Index j) { return j > i; });
         else list_.build(x_built_.data(), n, cells, list_radius(), [](Index, Index) { return true; });
     }
 
     const NeighbourList<Dim>& list() const { return list_; }
+    const std::uint8_t* near_walls() const { return near_walls_.data(); }  // 1: within 2h + skin of the solid at the build
     const std::vector<Vec<Dim>>& built_at() const { return x_built_; }  // x^b, in the fluid's order
 
     // A checkpoint keeps x^b: a resumed run builds the same rows from it and rebuilds when the
@@ -75,6 +84,7 @@ private:
     bool valid_ = false;
     long builds_ = 0;
     std::vector<Vec<Dim>> x_built_;
+    std::vector<std::uint8_t> near_walls_;
     NeighbourList<Dim> list_;
 };
 
