@@ -14,6 +14,7 @@
 #include "solver/run_scene.hpp"
 #include "support/csv.hpp"
 #include "support/paths.hpp"
+#include "support/run_difference.hpp"
 #include "support/run_files.hpp"
 
 namespace surge {
@@ -72,51 +73,10 @@ TEST(PairwiseRates, TheComparisonSeesAFieldLeftUnswapped) {
     EXPECT_NE(wrong.drho_dt, own.drho_dt);
 }
 
-RunOptions options(const std::string& name) {
-    RunOptions o;
-    o.output = test::fresh_output(name);
-    o.write_particles = true;  // the final particles file holds the state to the bit (the CSVs print 9 digits)
-    o.build_id = "test-build";
-    return o;
-}
-
-std::string final_particles(const std::filesystem::path& run) {
-    return test::read_file(run / "particles" / "particles_000001.vtp");
-}
-
 std::filesystem::path run(const std::string& name, const char* scene, std::vector<std::string> overrides,
                           const char* pairs, int threads) {
     overrides.push_back(std::string("neighbours.pair_evaluation=") + pairs);
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    const RunOptions o = options(name);
-    run_scene(read_scene(test::source(scene), overrides), o);
-    omp_set_num_threads(before);
-    return o.output;
-}
-
-// Largest |a - b| of every measurement column over the run, relative to the column's largest |value|
-// (infinite where one run has a nan, a dry sensor, that the other has not).
-double worst_relative_difference(const std::filesystem::path& a, const std::filesystem::path& b) {
-    double worst = 0;
-    for (const auto& [name, text] : test::measurements(b)) {
-        const test::Table x = test::read_csv(a / "measurements" / name);
-        const test::Table y = test::read_csv(b / "measurements" / name);
-        EXPECT_EQ(x.header, y.header) << name;
-        for (std::size_t c = 1; c < y.header.size() && c < x.header.size(); ++c) {
-            const auto &u = x.columns[c], &w = y.columns[c];
-            EXPECT_EQ(u.size(), w.size()) << name << " " << y.header[c];
-            double scale = 0, diff = 0;
-            for (std::size_t r = 0; r < std::min(u.size(), w.size()); ++r) {
-                if (std::isnan(u[r]) != std::isnan(w[r])) return INFINITY;
-                if (std::isnan(w[r])) continue;
-                scale = std::max(scale, std::abs(w[r]));
-                diff = std::max(diff, std::abs(u[r] - w[r]));
-            }
-            if (scale > 0) worst = std::max(worst, diff / scale);
-        }
-    }
-    return worst;
+    return test::run_with_particles(name, scene, overrides, threads);
 }
 
 using Case = test::SceneCase;
@@ -130,9 +90,9 @@ TEST_P(PairwiseRuns, AgreeWithThePerParticlePassToRoundOff) {
         const std::string tag = std::string(c.name) + "_t" + std::to_string(threads);
         const auto ref = run("pairwise_ref_" + tag, c.scene, c.overrides, "per_particle", threads);
         const auto once = run("pairwise_once_" + tag, c.scene, c.overrides, "once", threads);
-        ASSERT_FALSE(final_particles(ref).empty()) << tag;
-        EXPECT_TRUE(final_particles(once) != final_particles(ref)) << "the mode did not switch (" << tag << ")";
-        EXPECT_LT(worst_relative_difference(once, ref), 1e-9) << tag;
+        ASSERT_FALSE(test::final_particles(ref).empty()) << tag;
+        EXPECT_TRUE(test::final_particles(once) != test::final_particles(ref)) << "the mode did not switch (" << tag << ")";
+        EXPECT_LT(test::worst_relative_difference(once, ref), 1e-9) << tag;
     }
 }
 
@@ -141,8 +101,8 @@ TEST_P(PairwiseRuns, RepeatExactlyOnTheSameThreadCount) {
     const auto a = run(std::string("pairwise_a_") + c.name, c.scene, c.overrides, "once", 2);
     const auto b = run(std::string("pairwise_b_") + c.name, c.scene, c.overrides, "once", 2);
     EXPECT_TRUE(test::measurements(a) == test::measurements(b));
-    ASSERT_FALSE(final_particles(a).empty());
-    EXPECT_TRUE(final_particles(a) == final_particles(b)) << "the final states differ";
+    ASSERT_FALSE(test::final_particles(a).empty());
+    EXPECT_TRUE(test::final_particles(a) == test::final_particles(b)) << "the final states differ";
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -156,7 +116,9 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 TEST(PairwiseRates, TheDevicePipelineRefusesIt) {
-    RunOptions o = options("pairwise_device");
+    RunOptions o;
+    o.output = test::fresh_output("pairwise_device");
+    o.build_id = "test-build";
     o.device = Device::host;
     const Scene scene = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"),
                                    {"particle_spacing=0.01", "end_time=0.01", "neighbours.pair_evaluation=once"});

@@ -21,6 +21,7 @@
 #include "solver/verlet_lists.hpp"
 #include "support/csv.hpp"
 #include "support/paths.hpp"
+#include "support/run_difference.hpp"
 #include "support/run_files.hpp"
 
 namespace surge {
@@ -158,54 +159,14 @@ void expect_no_wall_source_nearer_than_the_bound() {
 TEST(VerletLists, NoWallSourceLiesNearerThanTheDistanceToTheSolid2D) { expect_no_wall_source_nearer_than_the_bound<2>(); }
 TEST(VerletLists, NoWallSourceLiesNearerThanTheDistanceToTheSolid3D) { expect_no_wall_source_nearer_than_the_bound<3>(); }
 
-RunOptions options(const std::string& name) {
-    RunOptions o;
-    o.output = test::fresh_output(name);
-    o.write_particles = true;  // the final particles file holds the state to the bit (the CSVs print 9 digits)
-    o.build_id = "test-build";
-    return o;
-}
-
-std::filesystem::path run(const std::string& name, const char* scene, std::vector<std::string> overrides, int threads) {
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    const RunOptions o = options(name);
-    run_scene(read_scene(test::source(scene), overrides), o);
-    omp_set_num_threads(before);
-    return o.output;
-}
-
-std::string final_particles(const std::filesystem::path& run) {
-    return test::read_file(run / "particles" / "particles_000001.vtp");
+std::filesystem::path run(const std::string& name, const char* scene, const std::vector<std::string>& overrides, int threads) {
+    return test::run_with_particles(name, scene, overrides, threads);
 }
 
 long list_builds(const std::filesystem::path& run) {
     std::smatch m;
     const std::string json = test::read_file(run / "run.json");
     return std::regex_search(json, m, std::regex("\"neighbour_list_builds\": (\\d+)")) ? std::stol(m[1]) : -1;
-}
-
-// Largest |a - b| of every measurement column, relative to the column's largest |value|.
-double worst_relative_difference(const std::filesystem::path& a, const std::filesystem::path& b) {
-    double worst = 0;
-    for (const auto& [name, text] : test::measurements(b)) {
-        const test::Table x = test::read_csv(a / "measurements" / name);
-        const test::Table y = test::read_csv(b / "measurements" / name);
-        EXPECT_EQ(x.header, y.header) << name;
-        for (std::size_t c = 1; c < y.header.size() && c < x.header.size(); ++c) {
-            const auto &u = x.columns[c], &w = y.columns[c];
-            EXPECT_EQ(u.size(), w.size()) << name << " " << y.header[c];
-            double scale = 0, diff = 0;
-            for (std::size_t r = 0; r < std::min(u.size(), w.size()); ++r) {
-                if (std::isnan(u[r]) != std::isnan(w[r])) return INFINITY;
-                if (std::isnan(w[r])) continue;
-                scale = std::max(scale, std::abs(w[r]));
-                diff = std::max(diff, std::abs(u[r] - w[r]));
-            }
-            if (scale > 0) worst = std::max(worst, diff / scale);
-        }
-    }
-    return worst;
 }
 
 using Case = test::SceneCase;
@@ -224,16 +185,16 @@ TEST_P(VerletListRuns, AgreeWithTheCellSearchToRoundOffWhileBuildingAgain) {
             o.push_back("neighbours.search=verlet_lists");
             o.push_back(std::string("neighbours.skin=") + skin);
             const auto lists = run("lists_" + tag + "_" + skin, c.scene, o, threads);
-            ASSERT_FALSE(final_particles(ref).empty()) << tag;
-            EXPECT_TRUE(final_particles(lists) != final_particles(ref)) << "the search did not switch (" << tag << ")";
-            EXPECT_LT(worst_relative_difference(lists, ref), 1e-9) << tag << " skin " << skin;
+            ASSERT_FALSE(test::final_particles(ref).empty()) << tag;
+            EXPECT_TRUE(test::final_particles(lists) != test::final_particles(ref)) << "the search did not switch (" << tag << ")";
+            EXPECT_LT(test::worst_relative_difference(lists, ref), 1e-9) << tag << " skin " << skin;
             EXPECT_GE(list_builds(lists), std::string(skin) == "0.01" ? 5 : 1) << tag << " skin " << skin;
         }
         auto once = c.overrides;
         once.push_back("neighbours.search=verlet_lists");
         once.push_back("neighbours.pair_evaluation=once");
         const auto pairs_once = run("lists_once_" + tag, c.scene, once, threads);
-        EXPECT_LT(worst_relative_difference(pairs_once, ref), 1e-9) << tag << " pairs once";
+        EXPECT_LT(test::worst_relative_difference(pairs_once, ref), 1e-9) << tag << " pairs once";
     }
     EXPECT_EQ(list_builds(run("lists_none_" + std::string(c.name), c.scene, c.overrides, 1)), -1)
         << "run.json names list builds of a run without lists";
@@ -246,8 +207,8 @@ TEST_P(VerletListRuns, RepeatExactlyOnTheSameThreadCount) {
     const auto a = run(std::string("lists_a_") + c.name, c.scene, o, 2);
     const auto b = run(std::string("lists_b_") + c.name, c.scene, o, 2);
     EXPECT_TRUE(test::measurements(a) == test::measurements(b));
-    ASSERT_FALSE(final_particles(a).empty());
-    EXPECT_TRUE(final_particles(a) == final_particles(b)) << "the final states differ";
+    ASSERT_FALSE(test::final_particles(a).empty());
+    EXPECT_TRUE(test::final_particles(a) == test::final_particles(b)) << "the final states differ";
 }
 
 INSTANTIATE_TEST_SUITE_P(
