@@ -324,7 +324,9 @@ private:
         rates.resize(n);
         const PhysicsT& phys = phys_;
         if (pairwise_) return pairwise_->template evaluate<What>(phys, f, nb, rates);
-#pragma omp parallel for schedule(static)
+        // Dynamic: the particles that still search the walls lie together in cell order (the floor's rows
+        // first), so equal static shares are unequal work. Each rate is its particle's alone: the same bits.
+#pragma omp parallel for schedule(dynamic, 256)
         for (Index i = 0; i < n; ++i) rates[i] = fluid_rates<PhysicsT, What>(phys, i, particle_ref(f, i), nb);
     }
 
