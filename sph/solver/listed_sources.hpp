@@ -14,6 +14,7 @@
 #include "boundaries/mirror_ghosts.hpp"
 #include "neighbours/cell_list.hpp"
 #include "solver/neighbourhood.hpp"
+#include "solver/verlet_lists.hpp"
 
 namespace surge {
 
@@ -65,6 +66,14 @@ public:
                 block_.body[slot] = d.body[w];
             }
         }
+    }
+
+    // The neighbourhood a rate pass reads: these sources, the lists' rows and near-wall flags, the Type I walls.
+    ListedNeighbourhood<Dim> neighbourhood(const VerletLists<Dim>& lists, const WallParticles<Dim>& walls,
+                                           const CellList<Dim>& wall_cells) const {
+        const NeighbourList<Dim>& list = lists.list();
+        return {view_of(block_),        list.row_start(),         list.neighbours(), n_fluid_, lists.near_walls(),
+                boundary_cells_.ranges(), walls.x.data(), wall_cells.ranges()};
     }
 
     const SourceBlock<Dim>& block() const { return block_; }

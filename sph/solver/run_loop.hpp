@@ -26,16 +26,16 @@
 #include "solver/phase_times.hpp"
 #include "solver/run_context.hpp"
 #include "solver/run_options.hpp"
+#include "solver/verlet_lists.hpp"
 #include "solver/snapshot_of.hpp"
 
 namespace surge {
 
-// Verlet-list builds so far (0 without lists, and for the device pipeline, which has none).
+// The Verlet lists of a run that has them (null for the cell search and the device pipeline).
 template <class Sim>
-long first_list_builds(const Sim& sim) {
-    if constexpr (requires { sim.verlet_lists(); })
-        if (const auto* lists = sim.verlet_lists()) return lists->builds();
-    return 0;
+auto verlet_lists_of(const Sim& sim) {
+    if constexpr (requires { sim.verlet_lists(); }) return sim.verlet_lists();
+    else return static_cast<const VerletLists<Sim::Dim>*>(nullptr);
 }
 
 template <class Sim>
@@ -251,8 +251,7 @@ private:
         rec.device = name_of(opts_.device);
         rec.precision = name_of(opts_.precision);
         rec.peak_memory_kb = peak_memory_kb();
-        if constexpr (requires { sim_.verlet_lists(); })
-            if (const auto* lists = sim_.verlet_lists()) rec.neighbour_list_builds = lists->builds() - first_builds_;
+        if (const auto* lists = verlet_lists_of(sim_)) rec.neighbour_list_builds = lists->builds() - first_builds_;
         rec.status = status;
         rec.stop_reason = reason;
         rec.segments = progress_.segments;
@@ -293,18 +292,16 @@ private:
                               "neighbours per fluid particle at the end (itself included, within 2h): %.2f, of them fluid %.2f\n",
                               nb.mean, nb.mean_fluid);
                 *opts_.log << b << std::flush;
-                if constexpr (requires { sim_.verlet_lists(); })
-                    if (const auto* lists = sim_.verlet_lists()) {
-                        const long steps = r.steps - first_step_;
-                        std::snprintf(b, sizeof b,
-                                      "Verlet lists: built %ld times in %ld steps (every %.1f steps), skin %.3g m, "
-                                      "%.1f entries per row, %.1f MB\n",
-                                      lists->builds() - first_builds_, steps,
-                                      lists->builds() > first_builds_ ? double(steps) / (lists->builds() - first_builds_) : 0.0,
-                                      lists->skin(), lists->list().rows() ? double(lists->list().size()) / lists->list().rows() : 0.0,
-                                      lists->list().bytes() / 1e6);
-                        *opts_.log << b << std::flush;
-                    }
+                if (const auto* lists = verlet_lists_of(sim_)) {
+                    const long steps = r.steps - first_step_, builds = lists->builds() - first_builds_;
+                    const NeighbourList<Dim>& list = lists->list();
+                    std::snprintf(b, sizeof b,
+                                  "Verlet lists: built %ld times in %ld steps (every %.1f steps), skin %.3g m, "
+                                  "%.1f entries per row, %.1f MB\n",
+                                  builds, steps, builds ? double(steps) / builds : 0.0, lists->skin(),
+                                  list.rows() ? double(list.size()) / list.rows() : 0.0, list.bytes() / 1e6);
+                    *opts_.log << b << std::flush;
+                }
             }
         }
         return r;
@@ -321,7 +318,7 @@ private:
     bool checkpoint_due_ = false;
     std::optional<double> checkpoint_time_;
     long first_step_ = sim_.steps();  // of this segment
-    long first_builds_ = first_list_builds(sim_);
+    long first_builds_ = verlet_lists_of(sim_) ? verlet_lists_of(sim_)->builds() : 0;  // of this segment
 };
 
 }  // namespace surge

@@ -46,11 +46,10 @@
 #include "neighbours/neighbour_search.hpp"
 #include "solver/density_reinitialisation.hpp"
 #include "solver/escape_check.hpp"
-#include "solver/fluid_rates.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/listed_sources.hpp"
-#include "solver/pairwise_rates.hpp"
 #include "solver/phase_times.hpp"
+#include "solver/rate_pass.hpp"
 #include "solver/source_assembly.hpp"
 #include "solver/state_updates.hpp"
 #include "solver/two_step_verlet.hpp"
@@ -295,13 +294,8 @@ private:
         make_ghosts(f);
         gather_sources(f);
         const auto timed = times_.time(Phase::pairs);
-        const Neighbourhood<Dim> nb = neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_);
-        const Index n = f.size();
-        rates.resize(n);
-        const PhysicsT& phys = phys_;
-        if (pairwise_) return pairwise_->template evaluate<What>(phys, f, nb, sources_.cells().order(), rates);
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) rates[i] = fluid_rates<PhysicsT, What>(phys, particle_ref(f, i), nb);
+        rate_pass<What>(phys_, f, neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_),
+                        sources_.cells().order(), pairwise_ ? &*pairwise_ : nullptr, rates);
     }
 
     // The same over Verlet lists. f is fluid_ or half_, which a new build sorts (with what follows the fluid's order).
@@ -316,18 +310,7 @@ private:
             listed_.gather(grid_, f, ghosts_, dummies_, sources_.block(), [&](Index w) { return sources_.dummy_slot(w); });
         }
         const auto timed = times_.time(Phase::pairs);
-        const NeighbourList<Dim>& list = lists_->list();
-        const ListedNeighbourhood<Dim> nb{view_of(listed_.block()), list.row_start(), list.neighbours(), listed_.n_fluid(),
-                                          lists_->near_walls(), listed_.boundary_cells().ranges(), walls_.x.data(),
-                                          wall_cells_.ranges()};
-        const Index n = f.size();
-        rates.resize(n);
-        const PhysicsT& phys = phys_;
-        if (pairwise_) return pairwise_->template evaluate<What>(phys, f, nb, rates);
-        // Dynamic: the particles that still search the walls lie together in cell order (the floor's rows
-        // first), so equal static shares are unequal work. Each rate is its particle's alone: the same bits.
-#pragma omp parallel for schedule(dynamic, 256)
-        for (Index i = 0; i < n; ++i) rates[i] = fluid_rates<PhysicsT, What>(phys, i, particle_ref(f, i), nb);
+        rate_pass<What>(phys_, f, listed_.neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
     }
 
     // Builds the lists again when f has moved too far from their build: the fluid (and the half state,

@@ -33,7 +33,6 @@ public:
 
     Real list_radius() const { return support_ + skin_; }  // [m], also the cell grid's search radius
     Real skin() const { return skin_; }
-    bool half() const { return half_; }
     bool valid() const { return valid_; }
     void invalidate() { valid_ = false; }
     long builds() const { return builds_; }
