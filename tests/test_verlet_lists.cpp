@@ -17,6 +17,7 @@
 #include "neighbours/cell_list.hpp"
 #include "neighbours/neighbour_list.hpp"
 #include "scene/scene.hpp"
+#include "solver/pairwise_rates.hpp"
 #include "solver/run_scene.hpp"
 #include "solver/verlet_lists.hpp"
 #include "support/csv.hpp"
@@ -82,6 +83,39 @@ TEST(NeighbourList, TheSameRowsOnAnyThreadCount) {
         return std::vector<Index>(list.neighbours(), list.neighbours() + list.size());
     };
     EXPECT_EQ(rows(1), rows(2));
+}
+
+// Pairs once over the lists splits the particles into one range per thread by listed pairs: each range
+// holds its share of the entries to within one row, the ranges tile [0, n), and a thread count above the
+// rows' number leaves ranges empty rather than overlapping.
+TEST(VerletLists, ThreadsTakeEqualSharesOfTheListedPairs) {
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<Index> length(0, 40);
+    std::vector<Index> row_start{0};
+    Index longest = 0;
+    for (int i = 0; i < 5000; ++i) {
+        const Index l = i < 2500 ? length(rng) : length(rng) / 8;  // long rows first, as along a half-row cell order
+        longest = std::max(longest, l);
+        row_start.push_back(row_start.back() + l);
+    }
+    const Index n = static_cast<Index>(row_start.size()) - 1;
+    const long long total = row_start[n];
+    for (int threads : {1, 2, 3, 8, 6000}) {
+        Index previous = 0;
+        for (int t = 0; t <= threads; ++t) {
+            const Index first = t == threads ? n : equal_pairs_start(row_start.data(), n, t, threads);
+            EXPECT_GE(first, previous) << threads << " threads, range " << t;
+            if (t == 0) {
+                EXPECT_EQ(first, 0);
+            } else {
+                const long long entries = row_start[first] - row_start[previous];
+                EXPECT_LE(std::llabs(entries - total / threads), longest + 1) << threads << " threads, range " << t - 1;
+            }
+            previous = first;
+        }
+    }
+    // the equal-count split of these rows would give the first thread almost all the pairs
+    EXPECT_GT(row_start[n / 2], 0.8 * static_cast<double>(total));
 }
 
 TEST(VerletLists, StandUntilAParticleHasMovedHalfTheSkin) {

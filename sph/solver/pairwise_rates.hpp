@@ -12,15 +12,27 @@
 // being the rest (bench/README.md). Each thread sums into
 // its own rates (the j side may belong to another thread's particles); they are added up in thread
 // order, so the results are the same on the same thread count and differ by round-off between counts.
+// Each thread takes one contiguous range of particles: equal counts over the cells, and over Verlet lists
+// equal numbers of listed pairs (the rows' lengths differ along the cell order: fewer neighbours at the free
+// surface and the walls), so that neither thread waits long at the end of the pass for the other.
 #pragma once
 
 #include <omp.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "solver/fluid_rates.hpp"
 
 namespace surge {
+
+// The first particle of thread t's range when rows row_start[0 .. n] are split into `threads` contiguous
+// ranges of equal numbers of entries: the first row that starts at or after t / threads of them
+// (0 for t = 0; a range can be empty, and holds at most one row more than its share).
+inline Index equal_pairs_start(const Index* row_start, Index n, int t, int threads) {
+    const long long share = static_cast<long long>(row_start[n]) * t / threads;
+    return static_cast<Index>(std::lower_bound(row_start, row_start + n, share) - row_start);
+}
 
 template <class PhysicsT>
 class PairwiseRates {
@@ -33,7 +45,7 @@ public:
                   const std::vector<Index>& origin, std::vector<FluidRates<Dim>>& rates) {
         const Index n = f.size();
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
-        run<What>(phys, f, nb, rates, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
+        run<What>(phys, f, nb, rates, equal_counts, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
             nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
                 const Index j = origin[k];
                 const bool fluid = j < n;
@@ -54,7 +66,8 @@ public:
     void evaluate(const PhysicsT& phys, const FluidParticles<Dim>& f, const ListedNeighbourhood<Dim>& nb,
                   std::vector<FluidRates<Dim>>& rates) {
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
-        run<What>(phys, f, nb, rates, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
+        const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
+        run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
             for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
                 const Index j = nb.neighbours[e];
                 const Vec<Dim> r_ij = pi.x - nb.sources.x[j];
@@ -73,25 +86,35 @@ private:
     static bool near_walls(const Neighbourhood<Dim>&, Index) { return true; }
     static bool near_walls(const ListedNeighbourhood<Dim>& nb, Index i) { return nb.near_walls[i]; }
 
+    // The first particle of thread t's range when the n particles are split into equal counts: the ranges
+    // of OpenMP's static schedule.
+    static Index equal_counts(Index n, int t, int threads) {
+        const Index chunk = n / threads, extra = n % threads;
+        return t * chunk + std::min<Index>(t, extra);
+    }
+
     // pairs(i, p_i, m_i, acc, mine) adds i's pairs to acc and their j sides to this thread's `mine`;
     // then the threads' sums are added up in thread order, with the walls and gravity.
-    template <RatesOf What, class NB, class Pairs>
+    // first(n, t, threads): where thread t's range of particles begins.
+    template <RatesOf What, class NB, class First, class Pairs>
     void run(const PhysicsT& phys, const FluidParticles<Dim>& f, const NB& nb, std::vector<FluidRates<Dim>>& rates,
-             Pairs&& pairs) {
+             First&& first, Pairs&& pairs) {
         const Index n = f.size();
         partial_.resize(omp_get_max_threads());
         rates.resize(n);
 #pragma omp parallel
         {
-            std::vector<FluidRates<Dim>>& mine = partial_[omp_get_thread_num()];
+            const int me = omp_get_thread_num();
+            const int threads = omp_get_num_threads();
+            std::vector<FluidRates<Dim>>& mine = partial_[me];
             mine.assign(n, FluidRates<Dim>{});
-#pragma omp for schedule(static)
-            for (Index i = 0; i < n; ++i) {
+            const Index end = me + 1 == threads ? n : first(n, me + 1, threads);
+            for (Index i = first(n, me, threads); i < end; ++i) {
                 FluidRates<Dim> acc = mine[i];  // what this thread's partners j < i gave i already
                 pairs(i, particle_ref(f, i), f.m[i], acc, mine);
                 mine[i] = acc;
             }
-            const int threads = omp_get_num_threads();
+#pragma omp barrier
 #pragma omp for schedule(static)
             for (Index i = 0; i < n; ++i) {
                 FluidRates<Dim> sum = partial_[0][i];
