@@ -7,6 +7,8 @@
 //   density  fluid_rates<density> (the Verlet half state: continuity and XSPH)
 //   terms    make_pair and the terms alone, over neighbour lists found beforehand
 //   compact  the candidates within 2h first written to a list without a branch, then the terms over it
+//   rows     the terms over rows of every candidate within 2h + skin, each tested for r < 2h first (the
+//            engine's Verlet-list pass, solver/fluid_rates.hpp)
 //
 // The lattice is the default scene's fluid block at dx = 1.3 mm in 2D (112 x 224) and tall_column_3d's
 // at 12.5 mm in 3D (32 x 32 x 36), h = 1.3 dx, with no walls: what bench/README.md compares with the
@@ -117,6 +119,15 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
         most_candidates = std::max(most_candidates, mine);
     }
     for (const auto& l : lists) pairs += static_cast<long>(l.size());
+    // Verlet-list rows as the engine keeps them: every candidate within 2h + skin (skin 0.1 of 2h)
+    const Real listed2 = 1.1 * 1.1 * support2;
+    std::vector<Index> row_start{0}, listed;
+    for (Index i = 0; i < N; ++i) {
+        nb.source_cells.for_each_candidate(L.x[i], [&](Index j) {
+            if ((L.x[i] - L.x[j]).squaredNorm() < listed2) listed.push_back(j);
+        });
+        row_start.push_back(static_cast<Index>(listed.size()));
+    }
 
     double sink = 0;
     const double t_search = fastest(repeats, [&] {
@@ -163,6 +174,14 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
             }
         });
     };
+    const double t_rows = fastest(repeats, [&] {
+        for (Index i = 0; i < N; ++i) {
+            const ParticleRef<Dim> pi = particle_ref(L.x[i], L.v[i], L.rho[i], L.p[i]);
+            FluidRates<Dim> acc;
+            for (Index e = row_start[i]; e < row_start[i + 1]; ++e) add_source<RatesOf::all>(phys, pi, s, listed[e], support2, acc);
+            sink += acc.drho_dt;
+        }
+    });
     const double t_compact_full = compacted.template operator()<RatesOf::all>();
     const double t_compact_density = compacted.template operator()<RatesOf::density>();
     const double t_full = pass.template operator()<RatesOf::all>();
@@ -183,6 +202,8 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
     row("terms alone, density", t_terms_density);
     row("compacted, full", t_compact_full);
     row("compacted, density", t_compact_density);
+    std::printf("  Verlet-list rows, skin 0.1 of 2h: %.1f entries per particle\n", double(listed.size()) / N);
+    row("rows, r < 2h tested, full", t_rows);
     volatile double kept = sink;  // the loops' results are used, so none of them is optimised away
     (void)kept;
 }
