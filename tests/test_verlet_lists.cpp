@@ -94,7 +94,7 @@ TEST(VerletLists, ThreadsTakeEqualSharesOfTheListedPairs) {
     std::vector<Index> row_start{0};
     Index longest = 0;
     for (int i = 0; i < 5000; ++i) {
-        const Index l = i < 2500 ? length(rng) : length(rng) / 8;  // long rows first, as along a half-row cell order
+        const Index l = i < 2500 ? length(rng) : length(rng) / 8;  // long rows first, short ones after: equal counts would be unequal work
         longest = std::max(longest, l);
         row_start.push_back(row_start.back() + l);
     }
