@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // [neighbours] pair_evaluation = "once" (solver/pairwise_rates.hpp): the j side of a pair, made by
-// swapped(), is bit for bit what j's own neighbour loop gives; whole runs agree with the per-particle
-// pass to round-off and differ from it (the mode really switches); the same thread count repeats a
-// run exactly; the device pipeline refuses it.
+// swapped(), is bit for bit what j's own neighbour loop gives, and so are both sides evaluated side by
+// side in the lanes of Double2; whole runs agree with the per-particle pass to round-off and differ from
+// it (the mode really switches); the same thread count repeats a run exactly; the device pipeline
+// refuses it.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/error.hpp"
 #include "pair_sample.hpp"
 #include "scene/scene.hpp"
+#include "solver/pair_both_sides.hpp"
 #include "solver/run_scene.hpp"
 #include "support/csv.hpp"
 #include "support/paths.hpp"
@@ -71,6 +74,77 @@ TEST(PairwiseRates, TheComparisonSeesAFieldLeftUnswapped) {
     phys.pair(wrong, q);
     const FluidRates<2> own = pair_rates<Real>(phys, seen_from_j(s, s.m_j));
     EXPECT_NE(wrong.drho_dt, own.drho_dt);
+}
+
+// Rates with every field set, as a pass's running sums are.
+template <int Dim>
+FluidRates<Dim> some_rates(std::mt19937& rng) {
+    std::uniform_real_distribution<Real> u(-50, 50);
+    FluidRates<Dim> r;
+    for (int a = 0; a < Dim; ++a) {
+        r.dv_dt[a] = u(rng);
+        r.xsph_dv[a] = 1e-3 * u(rng);
+    }
+    r.drho_dt = 10 * u(rng);
+    r.wall_stiffness = std::abs(u(rng));
+    return r;
+}
+
+template <int Dim>
+void expect_same_bits(const FluidRates<Dim>& a, const FluidRates<Dim>& b, int k) {
+    for (int c = 0; c < Dim; ++c) {
+        ASSERT_EQ(a.dv_dt[c], b.dv_dt[c]) << "pair " << k;
+        ASSERT_EQ(a.xsph_dv[c], b.xsph_dv[c]) << "pair " << k;
+    }
+    ASSERT_EQ(a.drho_dt, b.drho_dt) << "pair " << k;
+    ASSERT_EQ(a.wall_stiffness, b.wall_stiffness) << "pair " << k;
+}
+
+// The two sides in the two lanes of Double2 (solver/pair_both_sides.hpp) leave i's and j's sums exactly as
+// the two evaluations in Real do, for unequal masses and for both kinds of pass.
+template <RatesOf What, int Dim, class PhysicsT>
+void expect_both_sides_are_the_two_evaluations(const PhysicsT& phys) {
+    std::mt19937 rng(17);
+    int checked = 0;
+    for (PairSample<Dim> s : random_pair_samples<Dim>(2000, 23)) {
+        s.j_is_boundary = false;
+        const Real m_i = s.m_j * 1.03;
+        SourceOf<Dim> j{s.v_j, s.m_j, s.rho_j, s.p_j, s.p_j / (s.rho_j * s.rho_j), false};
+        const Vec<Dim> r_ij = s.i.x - s.x_j;
+        const Pair<Dim> q = make_pair(phys, s.i, j, r_ij, r_ij.squaredNorm());
+        FluidRates<Dim> acc_i = some_rates<Dim>(rng), acc_j = some_rates<Dim>(rng);
+        FluidRates<Dim> ref_i = acc_i, ref_j = acc_j;
+        add_pair<What>(phys, ref_i, q);
+        add_pair<What>(phys, ref_j, swapped(q, m_i));
+        add_pair_both_sides<What>(phys, acc_i, acc_j, q, m_i);
+        expect_same_bits(acc_i, ref_i, checked);
+        expect_same_bits(acc_j, ref_j, checked);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 2000);
+}
+
+TEST(PairwiseRates, BothSidesInLanesAreTheTwoEvaluationsBaseline2D) {
+    expect_both_sides_are_the_two_evaluations<RatesOf::all, 2>(baseline_physics<2>());
+    expect_both_sides_are_the_two_evaluations<RatesOf::density, 2>(baseline_physics<2>());
+}
+TEST(PairwiseRates, BothSidesInLanesAreTheTwoEvaluationsModern3D) {
+    expect_both_sides_are_the_two_evaluations<RatesOf::all, 3>(modern_physics<3>());
+    expect_both_sides_are_the_two_evaluations<RatesOf::density, 3>(modern_physics<3>());
+}
+
+// The comparison sees a lane that is not j's side: j given i's own side of the pair differs.
+TEST(PairwiseRates, TheLaneComparisonSeesTheWrongSide) {
+    const auto phys = modern_physics<2>();
+    PairSample<2> s = random_pair_samples<2>(1, 5)[0];
+    SourceOf<2> j{s.v_j, s.m_j, s.rho_j, s.p_j, s.p_j / (s.rho_j * s.rho_j), false};
+    const Vec<2> r_ij = s.i.x - s.x_j;
+    const Pair<2> q = make_pair(phys, s.i, j, r_ij, r_ij.squaredNorm());
+    FluidRates<2> acc_i, acc_j, wrong_j;
+    add_pair_both_sides<RatesOf::all>(phys, acc_i, acc_j, q, s.m_j);
+    add_pair<RatesOf::all>(phys, wrong_j, q);
+    EXPECT_NE(acc_j.dv_dt[0], wrong_j.dv_dt[0]);
+    EXPECT_NE(acc_j.drho_dt, wrong_j.drho_dt);
 }
 
 std::filesystem::path run(const std::string& name, const char* scene, std::vector<std::string> overrides,

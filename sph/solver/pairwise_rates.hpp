@@ -6,13 +6,13 @@
 //     rates_i += terms(q),  rates_j += terms(swapped(q))        (interactions/pair.hpp)
 //   a ghost or wall-dummy neighbour acts on i alone, as in the per-particle pass (solver/fluid_rates.hpp).
 //
-// The terms are Physics::pair and ::density_pair, called for each side, so every contribution is bit for
-// bit the per-particle pass's: only the order of the sums differs. What is saved is the pair's geometry,
-// kernel and gradient on the second side: about a fifth of a pair's cost, the terms and their divisions
-// being the rest (bench/README.md). Each thread sums into
-// its own rates (the j side may belong to another thread's particles); they are added up in thread
-// order, so the results are the same on the same thread count and differ by round-off between counts.
-// Each thread takes one contiguous range of particles: equal counts over the cells, and over Verlet lists
+// The terms are Physics::pair and ::density_pair, evaluated for both sides at once in the two lanes of
+// Double2 (solver/pair_both_sides.hpp), so every contribution is bit for bit the per-particle pass's: only
+// the order of the sums differs. What is saved is the pair's geometry, kernel and gradient on the second
+// side, and half the instructions of the terms, whose divisions are most of a pair's cost (bench/README.md).
+// Each thread sums into its own rates (the j side may belong to another thread's particles); they are
+// added up in thread order, so the results are the same on the same thread count and differ by round-off
+// between counts. Each thread takes one contiguous range of particles: equal counts over the cells, and over Verlet lists
 // equal numbers of listed pairs (the rows' lengths differ along the cell order: fewer neighbours at the free
 // surface and the walls), so that neither thread waits long at the end of the pass for the other.
 #pragma once
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "solver/fluid_rates.hpp"
+#include "solver/pair_both_sides.hpp"
 
 namespace surge {
 
@@ -40,12 +41,14 @@ public:
     static constexpr int Dim = PhysicsT::dim;
 
     // rates of every particle of f; origin[k]: the particle source slot k was copied from (fluid: < f.size()).
+    // Each pass's loop body is flattened (everything it calls inlined), so that the lanes of the two sides
+    // stay in registers (solver/pair_both_sides.hpp).
     template <RatesOf What>
     void evaluate(const PhysicsT& phys, const FluidParticles<Dim>& f, const Neighbourhood<Dim>& nb,
                   const std::vector<Index>& origin, std::vector<FluidRates<Dim>>& rates) {
         const Index n = f.size();
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
-        run<What>(phys, f, nb, rates, equal_counts, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
+        run<What>(phys, f, nb, rates, equal_counts, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) __attribute__((flatten)) {
             nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
                 const Index j = origin[k];
                 const bool fluid = j < n;
@@ -54,8 +57,8 @@ public:
                 const Real r2 = r_ij.squaredNorm();
                 if (r2 >= support2) return;
                 const Pair<Dim> q = make_pair(phys, pi, nb.sources, k, r_ij, r2);
-                add_pair<What>(phys, acc, q);
-                if (fluid) add_pair<What>(phys, mine[j], swapped(q, m_i));
+                if (fluid) add_pair_both_sides<What>(phys, acc, mine[j], q, m_i);
+                else add_pair<What>(phys, acc, q);
             });
         });
     }
@@ -67,15 +70,13 @@ public:
                   std::vector<FluidRates<Dim>>& rates) {
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
-        run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) {
+        run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) __attribute__((flatten)) {
             for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
                 const Index j = nb.neighbours[e];
                 const Vec<Dim> r_ij = pi.x - nb.sources.x[j];
                 const Real r2 = r_ij.squaredNorm();
                 if (r2 >= support2) continue;
-                const Pair<Dim> q = make_pair(phys, pi, nb.sources, j, r_ij, r2);
-                add_pair<What>(phys, acc, q);
-                add_pair<What>(phys, mine[j], swapped(q, m_i));
+                add_pair_both_sides<What>(phys, acc, mine[j], make_pair(phys, pi, nb.sources, j, r_ij, r2), m_i);
             }
             if (nb.near_walls[i])
                 nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.sources, nb.n_fluid + k, support2, acc); });
