@@ -8,6 +8,10 @@
 // are per metre of span, so F is in N per metre of span.
 #pragma once
 
+#include <omp.h>
+
+#include <vector>
+
 #include "measure/fluid_view.hpp"
 #include "solver/fluid_rates.hpp"
 
@@ -24,8 +28,7 @@ struct BodyForce {
     SURGE_HD Vec<Dim> contribution(const PhysicsT& phys, const FluidView<Dim>& f, const Neighbourhood<Dim>& nb,
                                    const Index* wall_body, Index i) const {
         const Vec<Dim>& x_i = f.x[i];
-        for (int a = 0; a < Dim; ++a)  // written as Box::contains is, so a NaN position is outside too
-            if (!(x_i[a] >= reach.lo[a] && x_i[a] <= reach.hi[a])) return Vec<Dim>::Zero();
+        if (!in_reach(x_i)) return Vec<Dim>::Zero();
         const double support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const ParticleRef<Dim> p_i = particle_ref(x_i, f.v[i], f.rho[i], f.p[i]);
         FluidRates<Dim> acc;
@@ -43,15 +46,32 @@ struct BodyForce {
         return -(f.m[i] * acc.dv_dt);
     }
 
-    // `sim` must be refreshed (its sources and ghosts belong to the current state).
+    // `sim` must be refreshed (its sources and ghosts belong to the current state). The contributions
+    // are evaluated in parallel and summed in particle order, as one thread would: a particle out of reach
+    // adds an exact zero, so only those in reach are kept, each thread its own in order.
     template <class Sim>
     Vec<Dim> read(const Sim& sim) const {
         const FluidView<Dim> f = view_of(sim.fluid(), sim.fluid_cells());
         const Neighbourhood<Dim> nb = neighbourhood_of(sim.sources(), sim.source_cells(), sim.walls(), sim.wall_cells());
         const Index* wall_body = sim.walls().body.data();
+        std::vector<std::vector<Vec<Dim>>> found(omp_get_max_threads());
+#pragma omp parallel
+        {
+            std::vector<Vec<Dim>>& mine = found[omp_get_thread_num()];
+#pragma omp for schedule(static)
+            for (Index i = 0; i < f.n; ++i)
+                if (in_reach(f.x[i])) mine.push_back(contribution(sim.physics(), f, nb, wall_body, i));
+        }
         Vec<Dim> force = Vec<Dim>::Zero();
-        for (Index i = 0; i < f.n; ++i) force += contribution(sim.physics(), f, nb, wall_body, i);
+        for (const auto& part : found)  // the static schedule's ranges, in thread order: particle order
+            for (const Vec<Dim>& F : part) force += F;
         return force;
+    }
+
+    SURGE_HD bool in_reach(const Vec<Dim>& x_i) const {
+        for (int a = 0; a < Dim; ++a)  // written as Box::contains is, so a NaN position is outside too
+            if (!(x_i[a] >= reach.lo[a] && x_i[a] <= reach.hi[a])) return false;
+        return true;
     }
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "eos/tait.hpp"
@@ -56,16 +57,18 @@ void advance(const Tait& eos, const FluidParticles<Dim>& base, const FluidPartic
     for (Index i = 0; i < n; ++i) out.v[i] = kicked(base.v[i], rates[i].dv_dt, dt);
 }
 
+// The largest |v| and |a| from the largest squares: a correctly rounded square root is monotonic, so
+// sqrt(max |v|^2) is the largest of the norms to the bit, at two square roots in all instead of two a particle.
 template <int Dim>
 StateExtremes extremes(const FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& r) {
-    Real v = 0, a = 0, k = 0;
-#pragma omp parallel for reduction(max : v, a, k)
+    Real v2 = 0, a2 = 0, k = 0;
+#pragma omp parallel for reduction(max : v2, a2, k)
     for (Index i = 0; i < f.size(); ++i) {
-        v = std::max(v, f.v[i].norm());
-        a = std::max(a, r[i].dv_dt.norm());
+        v2 = std::max(v2, f.v[i].squaredNorm());
+        a2 = std::max(a2, r[i].dv_dt.squaredNorm());
         k = std::max(k, r[i].wall_stiffness);
     }
-    return {v, a, k};
+    return {std::sqrt(v2), std::sqrt(a2), k};
 }
 
 }  // namespace surge
