@@ -12,9 +12,10 @@
 // side, and half the instructions of the terms, whose divisions are most of a pair's cost (bench/README.md).
 // Each thread sums into its own rates (the j side may belong to another thread's particles); they are
 // added up in thread order, so the results are the same on the same thread count and differ by round-off
-// between counts. Each thread takes one contiguous range of particles: equal counts over the cells, and over Verlet lists
-// equal numbers of listed pairs (the rows' lengths differ along the cell order: fewer neighbours at the free
-// surface and the walls), so that neither thread waits long at the end of the pass for the other.
+// between counts. Each thread takes one contiguous range of particles: equal counts over the cells, and
+// over Verlet lists equal numbers of listed pairs (the rows' lengths differ along the cell order: fewer
+// neighbours at the free surface and the walls), so that neither thread waits long at the end of the pass
+// for the other.
 #pragma once
 
 #include <omp.h>
