@@ -5,8 +5,9 @@
 //
 // Every operation is IEEE double arithmetic lane by lane, in the order the term's expression gives it, and
 // the build does not fuse a*b + c (-ffp-contract=off): each lane computes bit for bit what the term in
-// Real computes for that side. Under nvcc, which compiles these headers for a host it does not vectorise
-// for, the lanes are two plain doubles with the same operations.
+// Real computes for that side. Under nvcc, which reads these headers too (the device refuses pairs once,
+// so no kernel uses them), the lanes are two plain doubles with the same operations rather than GCC's
+// vector type.
 #pragma once
 
 #include "core/device.hpp"
