@@ -49,7 +49,8 @@ public:
                   const std::vector<Index>& origin, std::vector<FluidRates<Dim>>& rates) {
         const Index n = f.size();
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
-        run<What>(phys, f, nb, rates, equal_counts, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) __attribute__((flatten)) {
+        run<What>(phys, f, nb, rates, equal_counts, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
+            FluidRates<Dim> acc = acc_in;  // a local copy: GCC need not assume that the stores to mine[j] change it
             nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
                 const Index j = origin[k];
                 const bool fluid = j < n;
@@ -61,6 +62,7 @@ public:
                 if (fluid) add_pair_both_sides<What>(phys, acc, mine[j], q, m_i);
                 else add_pair<What>(phys, acc, q);
             });
+            return acc;
         });
     }
 
@@ -71,7 +73,8 @@ public:
                   std::vector<FluidRates<Dim>>& rates) {
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
-        run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, FluidRates<Dim>& acc, auto& mine) __attribute__((flatten)) {
+        run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
+            FluidRates<Dim> acc = acc_in;  // a local, as above
             for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
                 const Index j = nb.neighbours[e];
                 const Vec<Dim> r_ij = pi.x - nb.sources.x[j];
@@ -81,6 +84,7 @@ public:
             }
             if (nb.near_walls[i])
                 nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.sources, nb.n_fluid + k, support2, acc); });
+            return acc;
         });
     }
 
@@ -95,7 +99,7 @@ private:
         return t * chunk + std::min<Index>(t, extra);
     }
 
-    // pairs(i, p_i, m_i, acc, mine) adds i's pairs to acc and their j sides to this thread's `mine`;
+    // pairs(i, p_i, m_i, acc, mine) returns acc plus i's pairs, and adds their j sides to this thread's `mine`;
     // then the threads' sums are added up in thread order, with the walls and gravity.
     // first(n, t, threads): where thread t's range of particles begins.
     template <RatesOf What, class NB, class First, class Pairs>
@@ -112,9 +116,8 @@ private:
             mine.assign(n, FluidRates<Dim>{});
             const Index end = me + 1 == threads ? n : first(n, me + 1, threads);
             for (Index i = first(n, me, threads); i < end; ++i) {
-                FluidRates<Dim> acc = mine[i];  // what this thread's partners j < i gave i already
-                pairs(i, particle_ref(f, i), f.m[i], acc, mine);
-                mine[i] = acc;
+                // what this thread's partners j < i gave i already, plus i's own pairs
+                mine[i] = pairs(i, particle_ref(f, i), f.m[i], mine[i], mine);
             }
 #pragma omp barrier
 #pragma omp for schedule(static)
