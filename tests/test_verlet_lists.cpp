@@ -142,12 +142,9 @@ TEST(VerletLists, StandUntilAParticleHasMovedHalfTheSkin) {
     EXPECT_EQ(lists.builds(), 1);
 }
 
-// distance_to_solid(x) bounds the distance from x to every ghost, Adami dummy and Type I wall particle
-// (what lets Verlet lists skip a particle's wall searches): a tank open at the top with an obstacle on
-// its floor and one in the water, fluid particles scattered everywhere in the tank and the splash room.
+// A tank open at the top with an obstacle on its floor and one in the water.
 template <int Dim>
-void expect_no_wall_source_nearer_than_the_bound() {
-    const Real dx = 0.01, support = 0.026;
+std::vector<SolidBody<Dim>> tank_with_obstacles() {
     std::vector<SolidBody<Dim>> bodies(3);
     bodies[0].name = "tank";
     bodies[0].box = {Vec<Dim>::Zero(), Vec<Dim>::Constant(0.4)};
@@ -164,15 +161,32 @@ void expect_no_wall_source_nearer_than_the_bound() {
         bodies[b].fluid_inside = false;
         bodies[b].closed_faces.assign(2 * Dim, true);
     }
-    std::mt19937 rng(13);
-    std::uniform_real_distribution<Real> u(-0.05, 0.55);
+    return bodies;
+}
+
+// n fluid particles scattered in the box [lo, hi]^Dim, none inside an obstacle.
+template <int Dim>
+FluidParticles<Dim> scattered_fluid(const std::vector<SolidBody<Dim>>& bodies, Index n, unsigned seed, Real lo, Real hi) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<Real> u(lo, hi);
     FluidParticles<Dim> fluid;
-    while (fluid.size() < 4000) {
+    while (fluid.size() < n) {
         Vec<Dim> p;
         for (int a = 0; a < Dim; ++a) p[a] = u(rng);
         if (bodies[1].box.contains(p) || bodies[2].box.contains(p)) continue;
         fluid.push_back(p, 1000.0, 0.1);
+        fluid.v.back() = p;
     }
+    return fluid;
+}
+
+// distance_to_solid(x) bounds the distance from x to every ghost, Adami dummy and Type I wall particle
+// (what lets Verlet lists skip a particle's wall searches).
+template <int Dim>
+void expect_no_wall_source_nearer_than_the_bound() {
+    const Real dx = 0.01, support = 0.026;
+    const std::vector<SolidBody<Dim>> bodies = tank_with_obstacles<Dim>();
+    const FluidParticles<Dim> fluid = scattered_fluid(bodies, 4000, 13, -0.05, 0.55);  // the tank and the splash room
     Ghosts<Dim> ghosts;
     GhostMaker<Dim>{mirror_planes(bodies), support, GhostVelocity::mirrored}.make(fluid, ghosts);
     std::vector<Vec<Dim>> sources = ghosts.x;
@@ -192,6 +206,56 @@ void expect_no_wall_source_nearer_than_the_bound() {
 
 TEST(VerletLists, NoWallSourceLiesNearerThanTheDistanceToTheSolid2D) { expect_no_wall_source_nearer_than_the_bound<2>(); }
 TEST(VerletLists, NoWallSourceLiesNearerThanTheDistanceToTheSolid3D) { expect_no_wall_source_nearer_than_the_bound<3>(); }
+
+// While the lists hold, the ghosts mirrored from the particles near the walls at the build are all the
+// ghosts, in the same order (what the listed rate passes rely on): the fluid built, then each particle
+// moved by up to 0.499 skin in a random direction.
+template <int Dim>
+void expect_ghosts_of_the_near_wall_particles_are_all_the_ghosts() {
+    const Real support = 0.026, skin = 0.3 * support;
+    const std::vector<SolidBody<Dim>> bodies = tank_with_obstacles<Dim>();
+    FluidParticles<Dim> fluid = scattered_fluid(bodies, 4000, 17, 0.0, 0.4);  // the tank
+    VerletLists<Dim> lists(support, skin, true);
+    CellList<Dim> cells;
+    cells.build(CellGrid<Dim>::covering(Vec<Dim>::Constant(-0.1), Vec<Dim>::Constant(0.6), lists.list_radius()), fluid.x);
+    fluid.permute(cells.order());
+    cells.adopt_sorted();
+    lists.build(fluid.x, cells.ranges(), bodies);
+    std::mt19937 rng(5);
+    std::normal_distribution<Real> n01;
+    std::uniform_real_distribution<Real> u(0.0, 0.499 * skin);
+    for (auto& x : fluid.x) {
+        Vec<Dim> d;
+        for (int a = 0; a < Dim; ++a) d[a] = n01(rng);
+        x += u(rng) / d.norm() * d;
+    }
+    ASSERT_TRUE(lists.hold_for(fluid.x));
+
+    GhostMaker<Dim> maker{mirror_planes(bodies), support, GhostVelocity::mirrored};
+    ASSERT_LT(maker.reach, lists.wall_clearance());
+    Ghosts<Dim> all, from_near;
+    std::vector<Ghosts<Dim>> parts;
+    maker.make(fluid, all);
+    maker.make_from(fluid, lists.near_wall_particles(), from_near, parts);
+    ASSERT_GT(all.size(), 300);
+    EXPECT_GT(fluid.size() - static_cast<Index>(lists.near_wall_particles().size()), fluid.size() / 4)
+        << "too few particles away from the walls to test anything";
+    EXPECT_EQ(from_near.x, all.x);
+    EXPECT_EQ(from_near.v, all.v);
+    EXPECT_EQ(from_near.source, all.source);
+    EXPECT_EQ(from_near.body, all.body);
+    EXPECT_EQ(from_near.flipped, all.flipped);
+
+    // A reach beyond the clearance finds ghosts of particles that were not near the walls: the
+    // comparison sees a missing candidate.
+    maker.reach = lists.wall_clearance() + 0.5 * skin;
+    maker.make(fluid, all);
+    maker.make_from(fluid, lists.near_wall_particles(), from_near, parts);
+    EXPECT_LT(from_near.size(), all.size());
+}
+
+TEST(VerletLists, GhostsOfTheNearWallParticlesAreAllTheGhosts2D) { expect_ghosts_of_the_near_wall_particles_are_all_the_ghosts<2>(); }
+TEST(VerletLists, GhostsOfTheNearWallParticlesAreAllTheGhosts3D) { expect_ghosts_of_the_near_wall_particles_are_all_the_ghosts<3>(); }
 
 std::filesystem::path run(const std::string& name, const char* scene, const std::vector<std::string>& overrides, int threads) {
     return test::run_with_particles(name, scene, overrides, threads);

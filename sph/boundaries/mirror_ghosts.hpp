@@ -127,19 +127,16 @@ struct GhostMaker {
     // In parallel over fixed chunks of the fluid, each into its own part, joined in chunk order: the
     // ghosts come out in the order a serial pass gives, whatever the thread count.
     void make(const FluidParticles<Dim>& fluid, Ghosts<Dim>& out, std::vector<Ghosts<Dim>>& parts) const {
-        out.clear();
-        if (planes.empty()) return;
-        const Index n = fluid.size();
-        const int chunks = static_cast<int>(std::min<Index>(omp_get_max_threads(), std::max<Index>(1, n / 2048)));
-        parts.resize(chunks);
-#pragma omp parallel for schedule(static, 1) num_threads(chunks)
-        for (int t = 0; t < chunks; ++t) {
-            parts[t].clear();
-            const Index end = static_cast<Index>(static_cast<std::int64_t>(n) * (t + 1) / chunks);
-            for (Index i = static_cast<Index>(static_cast<std::int64_t>(n) * t / chunks); i < end; ++i)
-                mirror_one(fluid.x[i], fluid.v[i], i, parts[t]);
-        }
-        for (const Ghosts<Dim>& p : parts) out.append(p);
+        make_of(fluid, fluid.size(), [](Index k) { return k; }, out, parts);
+    }
+
+    // The same ghosts from the candidates alone (ascending fluid indices), when every other particle is
+    // known to lie farther than `reach` from every wall (solver/verlet_lists.hpp): a particle makes a ghost
+    // only within reach of a face it covers, so the others add none and the ghosts and their order are
+    // those of make().
+    void make_from(const FluidParticles<Dim>& fluid, const std::vector<Index>& candidates, Ghosts<Dim>& out,
+                   std::vector<Ghosts<Dim>>& parts) const {
+        make_of(fluid, static_cast<Index>(candidates.size()), [&](Index k) { return candidates[k]; }, out, parts);
     }
 
     void make(const FluidParticles<Dim>& fluid, Ghosts<Dim>& out) const {
@@ -154,6 +151,26 @@ struct GhostMaker {
     }
 
 private:
+    // The ghosts of particles particle(0 .. count - 1), ascending.
+    template <class Particle>
+    void make_of(const FluidParticles<Dim>& fluid, Index count, Particle particle, Ghosts<Dim>& out,
+                 std::vector<Ghosts<Dim>>& parts) const {
+        out.clear();
+        if (planes.empty()) return;
+        const int chunks = static_cast<int>(std::min<Index>(omp_get_max_threads(), std::max<Index>(1, count / 2048)));
+        parts.resize(chunks);
+#pragma omp parallel for schedule(static, 1) num_threads(chunks)
+        for (int t = 0; t < chunks; ++t) {
+            parts[t].clear();
+            const Index end = static_cast<Index>(static_cast<std::int64_t>(count) * (t + 1) / chunks);
+            for (Index k = static_cast<Index>(static_cast<std::int64_t>(count) * t / chunks); k < end; ++k) {
+                const Index i = particle(k);
+                mirror_one(fluid.x[i], fluid.v[i], i, parts[t]);
+            }
+        }
+        for (const Ghosts<Dim>& p : parts) out.append(p);
+    }
+
     void mirror_one(const Vec<Dim>& x, const Vec<Dim>& v, Index i, Ghosts<Dim>& out) const {
         for_each_mirror_image(planes.data(), static_cast<int>(planes.size()), reach, velocity, x, v,
                               [&](const Vec<Dim>& xg, const Vec<Dim>& vg, Index body, std::uint8_t flipped) {

@@ -302,7 +302,13 @@ private:
     template <RatesOf What>
     void evaluate_listed(const FluidParticles<Dim>& f, std::vector<FluidRates<Dim>>& rates) {
         ensure_lists(f);
-        make_ghosts(f);
+        if (ghost_maker_.reach < lists_->wall_clearance()) {
+            // The lists hold for f: the particles not near the walls at their build are out of the ghosts' reach.
+            const auto timed = times_.time(Phase::ghosts);
+            ghost_maker_.make_from(f, lists_->near_wall_particles(), ghosts_, ghost_parts_);
+        } else {
+            make_ghosts(f);
+        }
         // Measurements read the combined block of the state a step ends in; the dummies' pressure comes from it.
         if (&f == &fluid_ || !dummies_.x.empty()) gather_sources(f);
         {

@@ -11,7 +11,8 @@
 // dummies are not listed: their set changes with the fluid's positions, so they are searched by
 // cells at every pass (solver/listed_sources.hpp), and only by the particles that were within 2h + skin
 // of the solid at the build (boundaries/solid_distance.hpp): the others cannot reach a wall source
-// before the next build, and skip the wall searches.
+// before the next build, and skip the wall searches; nor can they come within 2h of a wall, so only the
+// particles near the walls are mirrored into ghosts while the lists hold.
 #pragma once
 
 #include <omp.h>
@@ -62,12 +63,19 @@ public:
         near_walls_.resize(n);
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) near_walls_[i] = distance_to_solid(bodies, x_built_[i]) < list_radius();
+        near_wall_particles_.clear();
+        for (Index i = 0; i < n; ++i)
+            if (near_walls_[i]) near_wall_particles_.push_back(i);
         if (half_) list_.build(x_built_.data(), n, cells, list_radius(), [](Index i, Index j) { return j > i; });
         else list_.build(x_built_.data(), n, cells, list_radius(), [](Index, Index) { return true; });
     }
 
     const NeighbourList<Dim>& list() const { return list_; }
     const std::uint8_t* near_walls() const { return near_walls_.data(); }  // 1: within 2h + skin of the solid at the build
+    const std::vector<Index>& near_wall_particles() const { return near_wall_particles_; }  // those, ascending
+    // While the lists hold, every other particle stays farther than this from the solid [m]: it moved less
+    // than skin / 2 (distance_to_solid changes no faster than the position).
+    Real wall_clearance() const { return support_ + 0.5 * skin_; }
     const std::vector<Vec<Dim>>& built_at() const { return x_built_; }  // x^b, in the fluid's order
 
     // A checkpoint keeps x^b: a resumed run builds the same rows from it and rebuilds when the
@@ -84,6 +92,7 @@ private:
     long builds_ = 0;
     std::vector<Vec<Dim>> x_built_;
     std::vector<std::uint8_t> near_walls_;
+    std::vector<Index> near_wall_particles_;
     NeighbourList<Dim> list_;
 };
 
