@@ -14,9 +14,11 @@
 #include "boundaries/dummy_particles.hpp"
 #include "boundaries/mirror_ghosts.hpp"
 #include "boundaries/solid_distance.hpp"
+#include "interactions/lennard_jones_wall.hpp"
 #include "neighbours/cell_list.hpp"
 #include "neighbours/neighbour_list.hpp"
 #include "scene/scene.hpp"
+#include "solver/fluid_rates.hpp"
 #include "solver/pairwise_rates.hpp"
 #include "solver/run_scene.hpp"
 #include "solver/verlet_lists.hpp"
@@ -253,6 +255,77 @@ void expect_ghosts_of_the_near_wall_particles_are_all_the_ghosts() {
     maker.make_from(fluid, lists.near_wall_particles(), from_near, parts);
     EXPECT_LT(from_near.size(), all.size());
 }
+
+// The Type I wall force over the lists' wall rows is the wall-cell search's to the bit while the lists
+// hold: the same wall particles within the force's reach, in the same order (the fluid built, then
+// moved by up to 0.499 skin). Wall rows of half the reach miss some: the comparison sees it.
+template <int Dim>
+struct WallForceOnly {
+    static constexpr int dim = Dim;
+    LennardJonesWall wall_force;
+    Vec<Dim> gravity;
+};
+
+template <int Dim>
+void expect_wall_rows_give_the_wall_searches_force() {
+    const Real dx = 0.01, support = 2.6 * dx, skin = 0.3 * support;
+    const std::vector<SolidBody<Dim>> bodies = tank_with_obstacles<Dim>();
+    FluidParticles<Dim> fluid = scattered_fluid(bodies, 4000, 23, 0.0, 0.4);
+    VerletLists<Dim> lists(support, skin, true);
+    const auto grid = CellGrid<Dim>::covering(Vec<Dim>::Constant(-0.1), Vec<Dim>::Constant(0.6), lists.list_radius());
+    CellList<Dim> cells, wall_cells;
+    cells.build(grid, fluid.x);
+    fluid.permute(cells.order());
+    cells.adopt_sorted();
+    std::vector<Vec<Dim>> walls;
+    {
+        const auto unsorted = make_wall_particles(bodies, dx).x;
+        wall_cells.build(grid, unsorted);
+        for (Index k : wall_cells.order()) walls.push_back(unsorted[k]);
+        wall_cells.build(grid, walls);
+    }
+    const WallForceOnly<Dim> phys{LennardJonesWall{1.0, dx}, Vec<Dim>::Zero()};
+    const auto force = [&](const VerletLists<Dim>& l, bool rows, Index i) {
+        ListedNeighbourhood<Dim> nb{};
+        nb.wall_x = walls.data();
+        nb.wall_cells = wall_cells.ranges();
+        if (rows) {
+            nb.wall_row_start = l.wall_list()->row_start();
+            nb.wall_neighbours = l.wall_list()->neighbours();
+        }
+        FluidRates<Dim> acc;
+        add_walls_and_gravity(phys, particle_ref(fluid, i), nb, acc, true, i);
+        return acc;
+    };
+    lists.build(fluid.x, cells.ranges(), bodies, ListedWalls<Dim>{walls.data(), wall_cells.ranges(), dx});
+    ASSERT_NE(lists.wall_list(), nullptr);
+    std::mt19937 rng(3);
+    std::normal_distribution<Real> n01;
+    std::uniform_real_distribution<Real> u(0.0, 0.499 * skin);
+    for (auto& x : fluid.x) {
+        Vec<Dim> d;
+        for (int a = 0; a < Dim; ++a) d[a] = n01(rng);
+        x += u(rng) / d.norm() * d;
+    }
+    ASSERT_TRUE(lists.hold_for(fluid.x));
+    long pushed = 0;
+    for (Index i = 0; i < fluid.size(); ++i) {
+        const FluidRates<Dim> searched = force(lists, false, i), listed = force(lists, true, i);
+        for (int a = 0; a < Dim; ++a) ASSERT_EQ(listed.dv_dt[a], searched.dv_dt[a]) << "particle " << i;
+        ASSERT_EQ(listed.wall_stiffness, searched.wall_stiffness) << "particle " << i;
+        pushed += searched.wall_stiffness > 0;
+    }
+    EXPECT_GT(pushed, 50) << "too few particles within the wall force's reach to test anything";
+
+    VerletLists<Dim> short_rows(support, skin, true);
+    short_rows.build(fluid.x, cells.ranges(), bodies, ListedWalls<Dim>{walls.data(), wall_cells.ranges(), 0.5 * dx - skin});  // rows within dx / 2
+    long missed = 0;
+    for (Index i = 0; i < fluid.size(); ++i) missed += force(short_rows, true, i).wall_stiffness != force(short_rows, false, i).wall_stiffness;
+    EXPECT_GT(missed, 0);
+}
+
+TEST(VerletLists, WallRowsGiveTheWallSearchesForce2D) { expect_wall_rows_give_the_wall_searches_force<2>(); }
+TEST(VerletLists, WallRowsGiveTheWallSearchesForce3D) { expect_wall_rows_give_the_wall_searches_force<3>(); }
 
 TEST(VerletLists, GhostsOfTheNearWallParticlesAreAllTheGhosts2D) { expect_ghosts_of_the_near_wall_particles_are_all_the_ghosts<2>(); }
 TEST(VerletLists, GhostsOfTheNearWallParticlesAreAllTheGhosts3D) { expect_ghosts_of_the_near_wall_particles_are_all_the_ghosts<3>(); }

@@ -28,6 +28,13 @@ public:
     // keep(i, j): which of the pairs within radius row i holds (all of them, or j > i alone).
     template <class Keep>
     void build(const Vec<Dim>* x, Index n, const CellRanges<Dim>& cells, Real radius, Keep keep) {
+        build(x, n, x, cells, radius, keep);
+    }
+
+    // Rows of the n points x against other points y, stored in the order `cells` indexes: row i holds
+    // every j with |x_i - y_j| < radius, ascending (the cell pass visits them so).
+    template <class Keep>
+    void build(const Vec<Dim>* x, Index n, const Vec<Dim>* y, const CellRanges<Dim>& cells, Real radius, Keep keep) {
         const Real radius2 = radius * radius;
         row_start_.resize(n + 1);
         row_start_[0] = 0;
@@ -43,7 +50,7 @@ public:
             for (Index i = begin; i < end; ++i) {
                 const std::size_t before = mine.size();
                 cells.for_each_candidate(x[i], [&](Index j) {
-                    if ((x[i] - x[j]).squaredNorm() < radius2 && keep(i, j)) mine.push_back(j);
+                    if ((x[i] - y[j]).squaredNorm() < radius2 && keep(i, j)) mine.push_back(j);
                 });
                 row_start_[i + 1] = static_cast<Index>(mine.size() - before);
             }

@@ -68,12 +68,15 @@ public:
         }
     }
 
-    // The neighbourhood a rate pass reads: these sources, the lists' rows and near-wall flags, the Type I walls.
+    // The neighbourhood a rate pass reads: these sources, the lists' rows and near-wall flags, the Type I walls
+    // (and the lists' wall rows, where they hold them).
     ListedNeighbourhood<Dim> neighbourhood(const VerletLists<Dim>& lists, const WallParticles<Dim>& walls,
                                            const CellList<Dim>& wall_cells) const {
         const NeighbourList<Dim>& list = lists.list();
+        const NeighbourList<Dim>* wall_list = lists.wall_list();
         return {view_of(block_),        list.row_start(),         list.neighbours(), n_fluid_, lists.near_walls(),
-                boundary_cells_.ranges(), walls.x.data(), wall_cells.ranges()};
+                boundary_cells_.ranges(), walls.x.data(), wall_cells.ranges(),
+                wall_list ? wall_list->row_start() : nullptr, wall_list ? wall_list->neighbours() : nullptr};
     }
 
     const SourceBlock<Dim>& block() const { return block_; }

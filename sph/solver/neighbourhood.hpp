@@ -50,6 +50,8 @@ struct ListedNeighbourhood {
     CellRanges<Dim> boundary_cells;  // its slot k is the block's n_fluid + k
     const Vec<Dim>* wall_x;
     CellRanges<Dim> wall_cells;
+    const Index* wall_row_start = nullptr;  // set: fluid i's Type I wall particles are wall_neighbours[wall_row_start[i] ..
+    const Index* wall_neighbours = nullptr; // wall_row_start[i + 1]) (solver/verlet_lists.hpp), else searched by wall_cells
 };
 
 template <int Dim>

@@ -129,7 +129,7 @@ private:
                     sum.drho_dt += r.drho_dt;
                     sum.xsph_dv += r.xsph_dv;
                 }
-                if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, particle_ref(f, i), nb, sum, near_walls(nb, i));
+                if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, particle_ref(f, i), nb, sum, near_walls(nb, i), i);
                 rates[i] = sum;
             }
         }

@@ -201,7 +201,7 @@ private:
         if (lists_ && lists_->valid()) {
             // The fluid is in the cell order of the lists' build, and its cell list is that build's.
             fluid_cells_.build(grid_, lists_->built_at());
-            lists_->rebuild(fluid_cells_.ranges(), bodies_);
+            lists_->rebuild(fluid_cells_.ranges(), bodies_, listed_walls());
         } else {
             fluid_cells_.build(grid_, fluid_.x);
         }
@@ -332,8 +332,11 @@ private:
         if (history_) history_->permute(order);
         if (rates_n_.size() == order.size()) reorder(rates_n_, order);
         fluid_cells_.adopt_sorted();
-        lists_->build(f.x, fluid_cells_.ranges(), bodies_);
+        lists_->build(f.x, fluid_cells_.ranges(), bodies_, listed_walls());
     }
+
+    // The Type I wall particles for the lists' wall rows: within the reach of their force.
+    ListedWalls<Dim> listed_walls() const { return {walls_.x.data(), wall_cells_.ranges(), phys_.wall_force.r0}; }
 
     void make_ghosts(const FluidParticles<Dim>& f) {
         const auto timed = times_.time(Phase::ghosts);

@@ -12,7 +12,9 @@
 // cells at every pass (solver/listed_sources.hpp), and only by the particles that were within 2h + skin
 // of the solid at the build (boundaries/solid_distance.hpp): the others cannot reach a wall source
 // before the next build, and skip the wall searches; nor can they come within 2h of a wall, so only the
-// particles near the walls are mirrored into ghosts while the lists hold.
+// particles near the walls are mirrored into ghosts while the lists hold. With the Type I wall particles
+// given (ListedWalls), the lists also hold each particle's wall particles within the wall force's reach
+// + skin, ascending, the order in which the wall-cell search meets them.
 #pragma once
 
 #include <omp.h>
@@ -25,6 +27,15 @@
 #include "neighbours/neighbour_list.hpp"
 
 namespace surge {
+
+// The Type I wall particles (sorted into the cell order `cells` indexes) and the reach of their force:
+// with x set, the lists also hold each particle's wall particles within reach + skin.
+template <int Dim>
+struct ListedWalls {
+    const Vec<Dim>* x = nullptr;
+    CellRanges<Dim> cells{};
+    Real reach = 0;  // [m]
+};
 
 template <int Dim>
 class VerletLists {
@@ -50,15 +61,16 @@ public:
 
     // Rows for positions x, stored in the cell order `cells` indexes, and which particles lie near the
     // walls of `bodies`.
-    void build(const std::vector<Vec<Dim>>& x, const CellRanges<Dim>& cells, const std::vector<SolidBody<Dim>>& bodies) {
+    void build(const std::vector<Vec<Dim>>& x, const CellRanges<Dim>& cells, const std::vector<SolidBody<Dim>>& bodies,
+               const ListedWalls<Dim>& walls = {}) {
         x_built_ = x;
-        rebuild(cells, bodies);
+        rebuild(cells, bodies, walls);
         valid_ = true;
         ++builds_;
     }
 
     // The rows of the last build again (after a checkpoint restored x^b): the same rows, no build counted.
-    void rebuild(const CellRanges<Dim>& cells, const std::vector<SolidBody<Dim>>& bodies) {
+    void rebuild(const CellRanges<Dim>& cells, const std::vector<SolidBody<Dim>>& bodies, const ListedWalls<Dim>& walls = {}) {
         const Index n = static_cast<Index>(x_built_.size());
         near_walls_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -68,9 +80,14 @@ public:
             if (near_walls_[i]) near_wall_particles_.push_back(i);
         if (half_) list_.build(x_built_.data(), n, cells, list_radius(), [](Index i, Index j) { return j > i; });
         else list_.build(x_built_.data(), n, cells, list_radius(), [](Index, Index) { return true; });
+        has_wall_rows_ = walls.x != nullptr;
+        if (has_wall_rows_)
+            wall_list_.build(x_built_.data(), n, walls.x, walls.cells, walls.reach + skin_, [](Index, Index) { return true; });
     }
 
     const NeighbourList<Dim>& list() const { return list_; }
+    // Row i: the wall particles within their force's reach + skin of x_i^b, ascending; null without them.
+    const NeighbourList<Dim>* wall_list() const { return has_wall_rows_ ? &wall_list_ : nullptr; }
     const std::uint8_t* near_walls() const { return near_walls_.data(); }  // 1: within 2h + skin of the solid at the build
     const std::vector<Index>& near_wall_particles() const { return near_wall_particles_; }  // those, ascending
     // While the lists hold, every other particle stays farther than this from the solid [m]: it moved less
@@ -94,6 +111,8 @@ private:
     std::vector<std::uint8_t> near_walls_;
     std::vector<Index> near_wall_particles_;
     NeighbourList<Dim> list_;
+    bool has_wall_rows_ = false;
+    NeighbourList<Dim> wall_list_;
 };
 
 }  // namespace surge
