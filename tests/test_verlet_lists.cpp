@@ -182,6 +182,19 @@ FluidParticles<Dim> scattered_fluid(const std::vector<SolidBody<Dim>>& bodies, I
     return fluid;
 }
 
+// Each position moved by a random distance below `most` in a random direction.
+template <int Dim>
+void move_each_by_less_than(std::vector<Vec<Dim>>& x, Real most, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<Real> n01;
+    std::uniform_real_distribution<Real> u(0.0, most);
+    for (auto& p : x) {
+        Vec<Dim> d;
+        for (int a = 0; a < Dim; ++a) d[a] = n01(rng);
+        p += u(rng) / d.norm() * d;
+    }
+}
+
 // distance_to_solid(x) bounds the distance from x to every ghost, Adami dummy and Type I wall particle
 // (what lets Verlet lists skip a particle's wall searches).
 template <int Dim>
@@ -223,14 +236,7 @@ void expect_ghosts_of_the_near_wall_particles_are_all_the_ghosts() {
     fluid.permute(cells.order());
     cells.adopt_sorted();
     lists.build(fluid.x, cells.ranges(), bodies);
-    std::mt19937 rng(5);
-    std::normal_distribution<Real> n01;
-    std::uniform_real_distribution<Real> u(0.0, 0.499 * skin);
-    for (auto& x : fluid.x) {
-        Vec<Dim> d;
-        for (int a = 0; a < Dim; ++a) d[a] = n01(rng);
-        x += u(rng) / d.norm() * d;
-    }
+    move_each_by_less_than(fluid.x, 0.499 * skin, 5);
     ASSERT_TRUE(lists.hold_for(fluid.x));
 
     GhostMaker<Dim> maker{mirror_planes(bodies), support, GhostVelocity::mirrored};
@@ -299,14 +305,7 @@ void expect_wall_rows_give_the_wall_searches_force() {
     };
     lists.build(fluid.x, cells.ranges(), bodies, ListedWalls<Dim>{walls.data(), wall_cells.ranges(), dx});
     ASSERT_NE(lists.wall_list(), nullptr);
-    std::mt19937 rng(3);
-    std::normal_distribution<Real> n01;
-    std::uniform_real_distribution<Real> u(0.0, 0.499 * skin);
-    for (auto& x : fluid.x) {
-        Vec<Dim> d;
-        for (int a = 0; a < Dim; ++a) d[a] = n01(rng);
-        x += u(rng) / d.norm() * d;
-    }
+    move_each_by_less_than(fluid.x, 0.499 * skin, 3);
     ASSERT_TRUE(lists.hold_for(fluid.x));
     long pushed = 0;
     for (Index i = 0; i < fluid.size(); ++i) {
