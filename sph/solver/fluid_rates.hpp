@@ -103,30 +103,19 @@ SURGE_HD void add_pair(const PhysicsT& phys, FluidRates<Dim, T>& acc, const Pair
 // The Type I wall force and gravity, which every full rate pass adds after the kernel sums.
 // NB: a Neighbourhood or a ListedNeighbourhood (their wall_x and wall_cells); near_walls false: i is
 // known to be out of the walls' reach, and only gravity is added.
-// i_slot: i's index in a ListedNeighbourhood's rows (its wall rows, where the lists hold them: the same
-// wall particles within the force's reach, in the same ascending order as the cell search, which
-// meets only exact zeros beyond it; so the same sum).
+// i_slot: i's index in a ListedNeighbourhood's rows, for its wall row (for_each_wall_candidate: the same
+// wall particles within the force's reach, in the same order, as the cell search, which meets only exact
+// zeros beyond it; so the same sum).
 template <class PhysicsT, class T, class NB, int Dim = PhysicsT::dim>
 SURGE_HD void add_walls_and_gravity(const PhysicsT& phys, const ParticleRef<Dim>& i, const NB& nb, FluidRates<Dim, T>& acc,
                                     bool near_walls = true, Index i_slot = 0) {
-    const auto wall = [&](Index j) {
+    if (near_walls) for_each_wall_candidate(nb, i_slot, i.x, [&](Index j) {
         const Vec<Dim> r_ij = i.x - nb.wall_x[j];
         const Real r2 = r_ij.squaredNorm();
         acc.dv_dt += in_arithmetic<T>(phys.wall_force.acceleration(r_ij, r2));
         const T k = T(phys.wall_force.stiffness(r2));
         acc.wall_stiffness = acc.wall_stiffness < k ? k : acc.wall_stiffness;  // std::max, on a device too
-    };
-    if (near_walls) {
-        if constexpr (requires { nb.wall_row_start; }) {
-            if (nb.wall_row_start) {
-                for (Index e = nb.wall_row_start[i_slot]; e < nb.wall_row_start[i_slot + 1]; ++e) wall(nb.wall_neighbours[e]);
-            } else {
-                nb.wall_cells.for_each_candidate(i.x, wall);
-            }
-        } else {
-            nb.wall_cells.for_each_candidate(i.x, wall);
-        }
-    }
+    });
     acc.dv_dt += in_arithmetic<T>(phys.gravity);
 }
 

@@ -54,6 +54,20 @@ struct ListedNeighbourhood {
     const Index* wall_neighbours = nullptr; // wall_row_start[i + 1]) (solver/verlet_lists.hpp), else searched by wall_cells
 };
 
+// f(j) for each Type I wall particle j that may lie within the wall force's reach of fluid particle i
+// (slot i_slot) at x: the wall cells around x, or i's wall row where the lists hold one. Either way the
+// wall particles come in ascending order, the row's being those of the cells within reach.
+template <int Dim, class F>
+SURGE_HD void for_each_wall_candidate(const Neighbourhood<Dim>& nb, Index, const Vec<Dim>& x, F&& f) {
+    nb.wall_cells.for_each_candidate(x, f);
+}
+
+template <int Dim, class F>
+SURGE_HD void for_each_wall_candidate(const ListedNeighbourhood<Dim>& nb, Index i_slot, const Vec<Dim>& x, F&& f) {
+    if (!nb.wall_row_start) return nb.wall_cells.for_each_candidate(x, f);
+    for (Index e = nb.wall_row_start[i_slot]; e < nb.wall_row_start[i_slot + 1]; ++e) f(nb.wall_neighbours[e]);
+}
+
 template <int Dim>
 Neighbourhood<Dim> neighbourhood_of(const SourceBlock<Dim>& sources, const CellList<Dim>& source_cells,
                                     const WallParticles<Dim>& walls, const CellList<Dim>& wall_cells) {

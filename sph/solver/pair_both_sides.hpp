@@ -7,8 +7,8 @@
 //
 // Each lane performs exactly the operations the terms perform in Real on that side alone, so acc_i and
 // acc_j come out bit for bit as add_pair(acc_i, q) and add_pair(acc_j, swapped(q, m_i)) leave them; the
-// hardware does each operation of the two sides as one, the divisions included, which dominate a pair's
-// cost (bench/README.md). The pair's geometry, kernel and gradient stay computed once, in Real.
+// hardware does each operation of the two sides as one, the divisions included (bench/README.md, eighth
+// round). The pair's geometry, kernel and gradient stay computed once, in Real.
 #pragma once
 
 #include "core/double2.hpp"

@@ -9,7 +9,7 @@
 // The terms are Physics::pair and ::density_pair, evaluated for both sides at once in the two lanes of
 // Double2 (solver/pair_both_sides.hpp), so every contribution is bit for bit the per-particle pass's: only
 // the order of the sums differs. What is saved is the pair's geometry, kernel and gradient on the second
-// side, and half the instructions of the terms, whose divisions are most of a pair's cost (bench/README.md).
+// side, and half the instructions of the terms, the divisions included (bench/README.md).
 // Each thread sums into its own rates (the j side may belong to another thread's particles); they are
 // added up in thread order, so the results are the same on the same thread count and differ by round-off
 // between counts. Each thread takes one contiguous range of particles: equal counts over the cells, and
