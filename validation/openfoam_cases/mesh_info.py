@@ -17,8 +17,40 @@ def cells_from_checkmesh(case_dir):
 def steps_from_log(case_dir):
     """Time steps taken: the `Time = ` lines interFoam prints once per step, summed over the
     logs of a resumed run (log.interFoam, log.interFoam.2, ...)."""
-    logs = [Path(case_dir) / "log.interFoam"] + sorted(Path(case_dir).glob("log.interFoam.*"))
-    return sum(len(re.findall(r"^Time = ", p.read_text(), re.M)) for p in logs if p.exists())
+    return sum(len(re.findall(r"^Time = ", p.read_text(), re.M))
+               for p in interfoam_logs(case_dir))
+
+
+def interfoam_logs(case_dir):
+    """A run's interFoam logs in segment order: log.interFoam, log.interFoam.2, ..."""
+    case_dir = Path(case_dir)
+    numbered = [(int(p.suffix[1:]), p) for p in case_dir.glob("log.interFoam.*")
+                if p.suffix[1:].isdigit()]
+    return ([case_dir / "log.interFoam"] if (case_dir / "log.interFoam").exists() else []) \
+        + [p for _, p in sorted(numbered)]
+
+
+def finished_writes(case_dir):
+    """The time names whose step an interFoam log shows finished, so that a field folder of
+    that name was written whole: interFoam writes at the end of the step, before its
+    `ExecutionTime` line, and a run killed between them leaves a folder with truncated files.
+    With several ranks each writes its own folder and only the master logs, so a step counts
+    only once a later line of the log needs every rank (the next step's Courant number,
+    a global reduction, or `End`)."""
+    done = set()
+    for log_path in interfoam_logs(case_dir):
+        text = log_path.read_text(errors="replace")
+        procs = re.search(r"^nProcs\s*:\s*(\d+)", text, re.M)
+        parallel = procs is not None and int(procs.group(1)) > 1
+        steps = list(re.finditer(r"^Time = (\S+)\s*$", text, re.M))
+        for k, step in enumerate(steps):
+            tail = text[step.end(): steps[k + 1].start() if k + 1 < len(steps) else len(text)]
+            if "ExecutionTime =" not in tail:
+                continue
+            if parallel and k + 1 == len(steps) and not re.search(r"^End\s*$", tail, re.M):
+                continue
+            done.add(step.group(1))
+    return done
 
 
 def engine_version(case_dir):

@@ -101,15 +101,44 @@ def run_case(scene, level, output, nprocs=1, end_time=None, wet_layer="auto", lo
     return foam_to_results.convert(output)
 
 
-def latest_time(case):
-    """The largest numeric time folder of a case (reconstructed ones only), or None."""
+def time_folders(folder):
+    """The numeric time folders directly in `folder`, as (time, name), in time order."""
     times = []
-    for d in Path(case).iterdir():
+    for d in Path(folder).iterdir():
         try:
             times.append((float(d.name), d.name))
         except ValueError:
             pass
-    return max(times)[1] if times else None
+    return sorted(times)
+
+
+def latest_whole_time(case, folders):
+    """The latest of `folders` (time names) that holds a whole write: the initial one, which
+    setFields wrote before run_info.json, or one whose step an interFoam log shows finished."""
+    whole = mesh_info.finished_writes(case)
+    kept = [name for k, name in enumerate(folders) if k == 0 or name in whole]
+    return kept[-1] if kept else None
+
+
+def set_aside_later_writes(case, start, log=print):
+    """Move the time folders after `start` (in the case and in its processor folders) to
+    case/cut_off_writes/: a run killed while writing leaves them part-written, and interFoam
+    restarted from `latestTime` would read them. Moved, not deleted, so that nothing written
+    is lost; a name already there gets a numbered suffix."""
+    aside = Path(case) / "cut_off_writes"
+    for folder in [Path(case)] + sorted(Path(case).glob("processor*")):
+        for t, name in time_folders(folder):
+            if t <= float(start):
+                continue
+            target = aside / folder.relative_to(case) / name
+            n = 1
+            while target.exists():
+                n += 1
+                target = target.with_name("%s.%d" % (name, n))
+            target.parent.mkdir(parents=True, exist_ok=True)
+            log("run: %s/%s was cut off while written (no finished step in the log); moved to %s"
+                % (folder.name, name, target.relative_to(case)))
+            (folder / name).rename(target)
 
 
 def segment_log(n):
@@ -163,10 +192,16 @@ def resume_case(output, scene, level, nprocs=1, end_time=None, log=print):
                      + (["decomposePar", "reconstructPar", "mpirun"] if nprocs > 1 else [])
                      + (["reconstructPar"] if (case / "processor0").is_dir() else []))
     if (case / "processor0").is_dir():
-        # a parallel run cut off before its own reconstructPar: bring its last time back
-        log("run: reconstructPar -latestTime -newTimes")
-        run_foam(case, ["reconstructPar", "-latestTime", "-newTimes"])
-    start = latest_time(case)
+        # a parallel run cut off before its own reconstructPar: bring its last whole time back
+        written = [name for _, name in time_folders(case / "processor0")]
+        both = sorted({(float(n), n) for n in written + [n for _, n in time_folders(case)]})
+        start = latest_whole_time(case, [name for _, name in both])
+        if start is not None and start in written and not (case / start).is_dir():
+            log("run: reconstructPar -time %s" % start)
+            run_foam(case, ["reconstructPar", "-time", start])
+    start = latest_whole_time(case, [name for _, name in time_folders(case)])
+    if start is not None:
+        set_aside_later_writes(case, start, log)
     if start is None or float(start) >= end - 1e-12:
         raise ValueError("--resume: %s has nothing to do (latest time %s, end time %g s)"
                          % (case, start, end))

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import martin_moyce
+import run_case
 from conftest import CASES
 
 RUN = str(CASES / "run")
@@ -146,9 +147,11 @@ def test_resume_continues_a_cut_off_run(tmp_path, openfoam):
 
 
 def test_resume_after_the_run_was_killed(tmp_path, openfoam):
-    """A run killed mid-solve (as at the end of a session) is continued from its latest written
-    time; the killed segment is recorded from its log (cut_off), so its wall time is counted
-    and its log is not overwritten."""
+    """A run killed mid-solve (as at the end of a session) is continued from its latest whole
+    write; the killed segment is recorded from its log (cut_off), so its wall time is counted
+    and its log is not overwritten. The kill is made to land inside the latest write (its
+    step's log cut before `ExecutionTime`, a field file cut in half), which a real kill hits
+    only now and then: that folder is set aside and the run goes on from the write before."""
     out = tmp_path / "killed"
     proc = subprocess.Popen([sys.executable, RUN, "dam_break_obstacle_2d", "--level", "1",
                              "--output", str(out), "--end-time", "0.3"],
@@ -160,18 +163,32 @@ def test_resume_after_the_run_was_killed(tmp_path, openfoam):
         time.sleep(0.2)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
-    assert (out / "case" / "0.1").is_dir() and not (out / "run.json").exists()
-    killed_log = (out / "case" / "log.interFoam").read_text()
+    case = out / "case"
+    assert (case / "0.1").is_dir() and not (out / "run.json").exists()
+    (_, before), (_, cut) = run_case.time_folders(case)[-2:]
+    log = case / "log.interFoam"
+    text = log.read_text()
+    step = text.index("\nTime = %s\n" % cut)
+    if "ExecutionTime" in text[step:]:
+        log.write_text(text[:step + text[step:].index("ExecutionTime")])
+    field = case / cut / "alphaPhi0.water"
+    part = field.read_bytes()[: field.stat().st_size // 2]
+    field.write_bytes(part)
+    killed_log = log.read_text()
 
     resumed = run_cmd("dam_break_obstacle_2d", "--level", "1", "--output", str(out), "--resume",
                       "--end-time", "0.3")
     assert resumed.returncode == 0, resumed.stderr + resumed.stdout
+    assert "%s was cut off while written" % cut in resumed.stdout + resumed.stderr
+    assert (case / "cut_off_writes" / cut / "alphaPhi0.water").read_bytes() == part
+    assert field.stat().st_size > len(part) and field.read_text().rstrip().endswith("//")
     run = json.loads((out / "run.json").read_text())
     first, second = run["segments"]
     assert first["cut_off"] and first["from_s"] == 0.0 and first["to_s"] >= 0.1
-    assert second["from_s"] >= 0.1 and second["to_s"] == 0.3 and "cut_off" not in second
+    assert second["from_s"] == pytest.approx(float(before)) and second["to_s"] == 0.3
+    assert "cut_off" not in second
     assert run["wall_s"] == pytest.approx(first["wall_s"] + second["wall_s"], abs=1e-3)
-    assert (out / "case" / "log.interFoam").read_text() == killed_log
+    assert log.read_text() == killed_log
     _, d = load(out / "measurements" / "surge_front.csv")
     assert np.all(np.diff(d[:, 0]) > 0)
     assert d[0, 0] == pytest.approx(0.0, abs=1e-3) and d[-1, 0] == pytest.approx(0.3, abs=1e-3)
