@@ -74,14 +74,17 @@ public:
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
         run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
-            FluidRates<Dim> acc = acc_in;  // a local, as above
+            // The row's sums in a local of their own: the wall search below takes acc's address, which
+            // kept it in memory through the row, a store and a reload per pair.
+            FluidRates<Dim> row = acc_in;
             for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
                 const Index j = nb.neighbours[e];
                 const Vec<Dim> r_ij = pi.x - nb.sources.x[j];
                 const Real r2 = r_ij.squaredNorm();
                 if (r2 >= support2) continue;
-                add_pair_both_sides<What>(phys, acc, mine[j], make_pair(phys, pi, nb.sources, j, r_ij, r2), m_i);
+                add_pair_both_sides<What>(phys, row, mine[j], make_pair(phys, pi, nb.sources, j, r_ij, r2), m_i);
             }
+            FluidRates<Dim> acc = row;
             if (nb.near_walls[i])
                 nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.sources, nb.n_fluid + k, support2, acc); });
             return acc;
