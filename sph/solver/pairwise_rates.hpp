@@ -74,8 +74,8 @@ public:
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
         run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
-            // The row's sums in a local of their own: the wall search below takes acc's address, which
-            // kept it in memory through the row, a store and a reload per pair.
+            // The row's sums in a local of their own: the ghost and dummy search below takes acc's address,
+            // which kept it in memory through the row, a store and a reload per pair.
             FluidRates<Dim> row = acc_in;
             for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
                 const Index j = nb.neighbours[e];
