@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
+#include "core/power_seven.hpp"
 #include "eos/tait.hpp"
 
 namespace surge {
@@ -68,6 +71,55 @@ TEST(Tait, ElasticEnergyIsThePressureWork) {
     }
     EXPECT_DOUBLE_EQ(eos.elastic_energy(900.0), eos.elastic_energy(950.0));  // flagged: p = 0, no more work
     EXPECT_EQ(water(0.95, false).elastic_energy(980.0), 0.0);               // clipped tension stores nothing
+}
+
+// power_seven is std::pow(x, 7.0) to the bit: on random arguments over its whole range and over the
+// densities a run sees, on arguments whose 7th power lies near a rounding midpoint (where pow's
+// 0.509 ULP is not correct rounding and the fast path must step aside), and outside its range.
+TEST(PowerSeven, IsPowToTheBit) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> wide(0.5, 2.0), dense(0.94, 1.1);
+    long differ = 0;
+    for (int k = 0; k < 2000000; ++k) {
+        const double x = k % 2 ? wide(rng) : dense(rng);
+        differ += power_seven(x) != std::pow(x, 7.0);
+    }
+    EXPECT_EQ(differ, 0);
+    const double inf = std::numeric_limits<double>::infinity();
+    for (double x : {0.5, 1.0, 2.0, 0.95, 0.4999, 2.0001, 0.0, -0.0, -1.0, 3.0, 1e-300, inf, -inf})
+        EXPECT_EQ(power_seven(x), std::pow(x, 7.0)) << x;
+    EXPECT_TRUE(std::isnan(power_seven(std::numeric_limits<double>::quiet_NaN())));
+}
+
+#if defined(__FMA__)
+TEST(PowerSeven, NearMidpointsItIsPowWhereTheRoundingAloneIsNot) {
+    // Arguments whose exact 7th power lies within 0.03 ULP of a midpoint, told by the double-double.
+    std::mt19937_64 rng(70);
+    std::uniform_real_distribution<double> u(0.5, 2.0);
+    long near = 0, rounding_differs = 0, differ = 0;
+    while (near < 20000) {
+        const double x = u(rng);
+        const power_seven_detail::RoundedPower r = power_seven_detail::rounded_power_seven(x);
+        if (std::fabs(r.t) < 0.47 * r.ulp) continue;
+        ++near;
+        rounding_differs += r.s != std::pow(x, 7.0);
+        differ += power_seven(x) != std::pow(x, 7.0);
+    }
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(rounding_differs, 0) << "the control: pow is not the correct rounding everywhere, so the fallback matters";
+}
+#endif
+
+TEST(Tait, PressureIsTheTaitLawWithPow) {
+    const Tait eos = water(0.0);
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> rho(900.0, 1200.0);
+    for (int k = 0; k < 100000; ++k) {
+        const double r = rho(rng);
+        ASSERT_EQ(eos.tait_pressure(r), eos.B * (std::pow(r / 1000.0, 7.0) - 1.0)) << r;
+    }
+    const Tait other(TaitParams{1000.0, 24.0, 7.5, 0.0, true});
+    EXPECT_EQ(other.tait_pressure(1010.0), other.B * (std::pow(1.01, 7.5) - 1.0));
 }
 
 }  // namespace

@@ -31,6 +31,7 @@
 #include <cmath>
 
 #include "core/device.hpp"
+#include "core/power_seven.hpp"
 #include "core/vec.hpp"
 
 namespace surge {
@@ -61,9 +62,11 @@ struct Tait {
 
     SURGE_HD Real free_surface_density(Real rho) const { return is_free_surface(rho) ? params.reference_density : rho; }
 
-    // Pressure as the Tait law gives it, without the free-surface rule.
+    // Pressure as the Tait law gives it, without the free-surface rule. gamma = 7 without pow's call, to
+    // the same bits (core/power_seven.hpp).
     SURGE_HD Real tait_pressure(Real rho) const {
-        return B * (std::pow(rho / params.reference_density, params.gamma) - 1.0);
+        const Real x = rho / params.reference_density;
+        return B * ((params.gamma == 7.0 ? power_seven(x) : std::pow(x, params.gamma)) - 1.0);
     }
 
     SURGE_HD Real pressure(Real rho) const {
