@@ -30,6 +30,13 @@
 namespace surge {
 namespace {
 
+// Every rate a pass computed, so that none of its terms is optimised away: with d rho/dt alone kept, GCC
+// dropped the full pass's pressure, viscosity and XSPH terms (they then timed as the density pass).
+template <int Dim>
+double every_rate(const FluidRates<Dim>& r) {
+    return r.dv_dt.sum() + r.drho_dt + r.xsph_dv.sum() + r.wall_stiffness;
+}
+
 struct Neighbour {
     Index j;
     Real r2;
@@ -142,7 +149,7 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
     });
     const auto pass = [&]<RatesOf What> {
         return fastest(repeats, [&] {
-            for (Index i = 0; i < N; ++i) sink += fluid_rates<BaselinePhysics<Dim>, What>(phys, particle_ref(L.x[i], L.v[i], L.rho[i], L.p[i]), nb).drho_dt;
+            for (Index i = 0; i < N; ++i) sink += every_rate(fluid_rates<BaselinePhysics<Dim>, What>(phys, particle_ref(L.x[i], L.v[i], L.rho[i], L.p[i]), nb));
         });
     };
     const auto terms = [&]<RatesOf What> {
@@ -151,7 +158,7 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
                 const ParticleRef<Dim> pi = particle_ref(L.x[i], L.v[i], L.rho[i], L.p[i]);
                 FluidRates<Dim> acc;
                 for (const Neighbour& q : lists[i]) add_pair<What>(phys, acc, make_pair(phys, pi, s, q.j, Vec<Dim>(pi.x - L.x[q.j]), q.r2));
-                sink += acc.drho_dt;
+                sink += every_rate(acc);
             }
         });
     };
@@ -170,7 +177,7 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
                     const Vec<Dim> r_ij = pi.x - L.x[near[c]];
                     add_pair<What>(phys, acc, make_pair(phys, pi, s, near[c], r_ij, r_ij.squaredNorm()));
                 }
-                sink += acc.drho_dt;
+                sink += every_rate(acc);
             }
         });
     };
@@ -179,7 +186,7 @@ void report(const char* name, const std::array<int, Dim>& n, Real dx, int repeat
             const ParticleRef<Dim> pi = particle_ref(L.x[i], L.v[i], L.rho[i], L.p[i]);
             FluidRates<Dim> acc;
             for (Index e = row_start[i]; e < row_start[i + 1]; ++e) add_source<RatesOf::all>(phys, pi, s, listed[e], support2, acc);
-            sink += acc.drho_dt;
+            sink += every_rate(acc);
         }
     });
     const double t_compact_full = compacted.template operator()<RatesOf::all>();
