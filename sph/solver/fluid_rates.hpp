@@ -148,9 +148,9 @@ SURGE_HD FluidRates<Dim, T> fluid_rates(const PhysicsT& phys, Index i_slot, cons
     FluidRates<Dim, T> acc;
     const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
     for (Index n = nb.row_start[i_slot]; n < nb.row_start[i_slot + 1]; ++n)
-        add_source<What>(phys, i, nb.sources, nb.neighbours[n], support2, acc);
+        add_source<What>(phys, i, nb.fluid, nb.neighbours[n], support2, acc);
     const bool near = nb.near_walls[i_slot];
-    if (near) nb.boundary_cells.for_each_candidate(i.x, [&](Index k) { add_source<What>(phys, i, nb.sources, nb.n_fluid + k, support2, acc); });
+    if (near) nb.boundary_cells.for_each_candidate(i.x, [&](Index k) { add_source<What>(phys, i, nb.boundary, k, support2, acc); });
     if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, i, nb, acc, near, i_slot);
     return acc;
 }

@@ -39,15 +39,15 @@ struct Neighbourhood {
 };
 
 // The same over Verlet lists (solver/verlet_lists.hpp, solver/listed_sources.hpp): fluid i's fluid
-// neighbours are its row's slots, its ghosts and dummies are found in the boundary's cells.
+// neighbours are its row's slots of the fluid view, its ghosts and dummies are found in the boundary's cells.
 template <int Dim>
 struct ListedNeighbourhood {
-    SourceView<Dim> sources;   // fluid slots [0, n_fluid), then the boundary's
+    SourceView<Dim> fluid;     // slot i: fluid particle i
+    SourceView<Dim> boundary;  // ghosts and dummies, in boundary_cells' order
     const Index* row_start;    // fluid i's row: neighbours[row_start[i] .. row_start[i + 1])
     const Index* neighbours;
-    Index n_fluid;
     const std::uint8_t* near_walls;  // 0: fluid i cannot reach a ghost, dummy or wall particle (skips their searches)
-    CellRanges<Dim> boundary_cells;  // its slot k is the block's n_fluid + k
+    CellRanges<Dim> boundary_cells;  // its slot k is the boundary view's k
     const Vec<Dim>* wall_x;
     CellRanges<Dim> wall_cells;
     const Index* wall_row_start = nullptr;  // set: fluid i's Type I wall particles are wall_neighbours[wall_row_start[i] ..

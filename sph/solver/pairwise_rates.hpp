@@ -79,14 +79,14 @@ public:
             FluidRates<Dim> row = acc_in;
             for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
                 const Index j = nb.neighbours[e];
-                const Vec<Dim> r_ij = pi.x - nb.sources.x[j];
+                const Vec<Dim> r_ij = pi.x - nb.fluid.x[j];
                 const Real r2 = r_ij.squaredNorm();
                 if (r2 >= support2) continue;
-                add_pair_both_sides<What>(phys, row, mine[j], make_pair(phys, pi, nb.sources, j, r_ij, r2), m_i);
+                add_pair_both_sides<What>(phys, row, mine[j], make_pair(phys, pi, nb.fluid, j, r_ij, r2), m_i);
             }
             FluidRates<Dim> acc = row;
             if (nb.near_walls[i])
-                nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.sources, nb.n_fluid + k, support2, acc); });
+                nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.boundary, k, support2, acc); });
             return acc;
         });
     }
