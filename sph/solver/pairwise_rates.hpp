@@ -102,6 +102,15 @@ private:
         return t * chunk + std::min<Index>(t, extra);
     }
 
+    // Rows begin .. end - 1, each what this thread's partners j < i gave i already plus i's own pairs.
+    // Flattened, so that the row's body is inlined into the loop: called once a row, it returned its sums
+    // through memory (bench/README.md).
+    template <class Pairs>
+    __attribute__((flatten)) static void rows(const FluidParticles<Dim>& f, Index begin, Index end, std::vector<FluidRates<Dim>>& mine,
+                                              Pairs& pairs) {
+        for (Index i = begin; i < end; ++i) mine[i] = pairs(i, particle_ref(f, i), f.m[i], mine[i], mine);
+    }
+
     // pairs(i, p_i, m_i, acc, mine) returns acc plus i's pairs, and adds their j sides to this thread's `mine`;
     // then the threads' sums are added up in thread order, with the walls and gravity.
     // first(n, t, threads): where thread t's range of particles begins.
@@ -118,10 +127,7 @@ private:
             std::vector<FluidRates<Dim>>& mine = partial_[me];
             mine.assign(n, FluidRates<Dim>{});
             const Index end = me + 1 == threads ? n : first(n, me + 1, threads);
-            for (Index i = first(n, me, threads); i < end; ++i) {
-                // what this thread's partners j < i gave i already, plus i's own pairs
-                mine[i] = pairs(i, particle_ref(f, i), f.m[i], mine[i], mine);
-            }
+            rows(f, first(n, me, threads), end, mine, pairs);
 #pragma omp barrier
 #pragma omp for schedule(static)
             for (Index i = 0; i < n; ++i) {
