@@ -40,9 +40,7 @@ void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, std::vector<doub
         const Vec<Dim> F = b.read(sim);
         for (int a = 0; a < Dim; ++a) out.push_back(F[a]);
     }
-    std::vector<Vec<Dim>> points;
-    std::vector<double> sums;
-    for (const auto& g : plan.gauges) out.push_back(read_in_parallel(g, kernel, f, points, sums));
+    for (const auto& g : plan.gauges) out.push_back(g.read(kernel, f));
     for (const auto& v : plan.velocity) out.push_back(v.read(kernel, f));
 }
 
