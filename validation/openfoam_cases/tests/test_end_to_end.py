@@ -158,7 +158,8 @@ def test_resume_after_the_run_was_killed(tmp_path, openfoam):
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     deadline = time.monotonic() + 120
-    while not (out / "case" / "0.1").is_dir() and time.monotonic() < deadline:
+    # the field file, not only the folder: interFoam writes a time's fields one after another
+    while not (out / "case" / "0.1" / "alphaPhi0.water").is_file() and time.monotonic() < deadline:
         assert proc.poll() is None, "the run ended before it could be killed"
         time.sleep(0.2)
     os.killpg(proc.pid, signal.SIGKILL)
@@ -172,7 +173,8 @@ def test_resume_after_the_run_was_killed(tmp_path, openfoam):
     if "ExecutionTime" in text[step:]:
         log.write_text(text[:step + text[step:].index("ExecutionTime")])
     field = case / cut / "alphaPhi0.water"
-    part = field.read_bytes()[: field.stat().st_size // 2]
+    # a later write the kill caught before this field: cut already, left empty
+    part = field.read_bytes()[: field.stat().st_size // 2] if field.exists() else b""
     field.write_bytes(part)
     killed_log = log.read_text()
 
