@@ -3,7 +3,11 @@
 // derivative against finite differences, compact support.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
@@ -90,6 +94,41 @@ TYPED_TEST(KernelTest, CompactSupport) {
     EXPECT_EQ(k.W(2.0 * k.h + 1e-12), 0.0);
     EXPECT_EQ(k.dW_dr(2.0 * k.h + 1e-12), 0.0);
     EXPECT_GT(k.W(1.99 * k.h), 0.0);
+}
+
+// The branch-free evaluation (every piece computed, one selected; solver/pair_run.hpp) is the branching
+// one to the bit: at random q in [0, 2.2), at the pieces' joins and at their neighbouring doubles, at 0,
+// and for NaN. In float as well, the device's arithmetic.
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+std::uint32_t bits(float x) { return std::bit_cast<std::uint32_t>(x); }
+
+template <class K, class T>
+void expect_branch_free_is_branching(const K& k, T r) {
+    const T W = k.W(r), W_free = k.W(r, BranchFree{});
+    const T dW = k.dW_dr(r), dW_free = k.dW_dr(r, BranchFree{});
+    if (std::isnan(W)) {
+        EXPECT_TRUE(std::isnan(W_free) && std::isnan(dW) && std::isnan(dW_free)) << "r = " << r;
+        return;
+    }
+    EXPECT_EQ(bits(W), bits(W_free)) << "W at r = " << r;
+    EXPECT_EQ(bits(dW), bits(dW_free)) << "dW/dr at r = " << r;
+}
+
+TYPED_TEST(KernelTest, BranchFreeIsTheBranchingKernelToTheBit) {
+    const TypeParam k(0.0013 * 1.3);
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> q(0.0, 2.2);
+    for (int n = 0; n < 200000; ++n) {
+        const double r = q(rng) * k.h;
+        expect_branch_free_is_branching(k, r);
+        expect_branch_free_is_branching(k, static_cast<float>(r));
+    }
+    for (double join : {0.0, 1.0, 2.0}) {
+        double r = join * k.h;
+        for (int step = 0; step < 4; ++step) r = std::nextafter(r, -1.0);
+        for (int step = 0; step < 9; ++step, r = std::nextafter(r, 1.0)) expect_branch_free_is_branching(k, r);
+    }
+    expect_branch_free_is_branching(k, std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace

@@ -23,6 +23,11 @@ SURGE_HD T select(bool c, T a, T b) {
     return c ? a : b;
 }
 
+// How a piecewise function (a kernel) picks its piece: by a branch, or by evaluating every piece and
+// selecting one, the same value without a branch, which a loop over many arguments can vectorise.
+struct Branching {};
+struct BranchFree {};
+
 // A fixed-size vector of any arithmetic type, with the few operations the pair terms use, in Eigen's
 // order of operations (three terms as (a0 + a1) + a2; tests/test_pair_arithmetic.cpp checks the bits).
 template <int Dim, class T>

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <numbers>
+#include <type_traits>
 
 #include "core/device.hpp"
 #include "core/arithmetic.hpp"
@@ -33,37 +34,43 @@ struct CubicSpline {
     SURGE_HD Real support_radius() const { return 2.0 * h; }
 
     // T: Real, or float / double in a device kernel (core/arithmetic.hpp).
-    template <Arithmetic T>
-    SURGE_HD T W(T r) const {
+    template <Arithmetic T, class How = Branching>
+    SURGE_HD T W(T r, How = {}) const {
         const T q = r * inv_h;
         auto inner = [&] { return alpha_d * (1.0 - 1.5 * q * q + 0.75 * q * q * q); };
         auto outer = [&] {
             const T s = 2.0 - q;
             return 0.25 * alpha_d * s * s * s;
         };
-        return piecewise(q, inner, outer);
+        return piecewise<How>(q, inner, outer);
     }
 
-    template <Arithmetic T>
-    SURGE_HD T dW_dr(T r) const {
+    template <Arithmetic T, class How = Branching>
+    SURGE_HD T dW_dr(T r, How = {}) const {
         const T q = r * inv_h;
         auto inner = [&] { return alpha_d * inv_h * (-3.0 * q + 2.25 * q * q); };
         auto outer = [&] {
             const T s = 2.0 - q;
             return -0.75 * alpha_d * inv_h * s * s;
         };
-        return piecewise(q, inner, outer);
+        return piecewise<How>(q, inner, outer);
     }
 
 private:
     // inner() for q <= 1, outer() for 1 < q <= 2, 0 beyond. W and dW/dr branch through this one helper,
     // so a pair's two kernel calls have the same branch tree, which the compiler can share: the pair
     // passes measured 3 % faster than with the branches written out in each (bench/README.md).
-    template <Arithmetic T, class Inner, class Outer>
+    // BranchFree (core/arithmetic.hpp): both pieces evaluated and one selected, the same value.
+    template <class How, Arithmetic T, class Inner, class Outer>
     SURGE_HD static T piecewise(T q, Inner inner, Outer outer) {
-        if (q <= 1.0) return inner();
-        if (q <= 2.0) return outer();
-        return T(0);
+        if constexpr (std::is_same_v<How, BranchFree>) {
+            const T a = inner(), b = outer();
+            return select(q <= 1.0, a, select(q <= 2.0, b, T(0)));
+        } else {
+            if (q <= 1.0) return inner();
+            if (q <= 2.0) return outer();
+            return T(0);
+        }
     }
 };
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <numbers>
+#include <type_traits>
 
 #include "core/device.hpp"
 #include "core/arithmetic.hpp"
@@ -31,20 +32,35 @@ struct WendlandC2 {
     SURGE_HD Real support_radius() const { return 2.0 * h; }
 
     // T: Real, or float / double in a device kernel (core/arithmetic.hpp).
-    template <Arithmetic T>
-    SURGE_HD T W(T r) const {
+    template <Arithmetic T, class How = Branching>
+    SURGE_HD T W(T r, How = {}) const {
         const T q = r * inv_h;
-        if (q >= 2.0) return T(0);
-        const T s = 1.0 - 0.5 * q;
-        return alpha_d * s * s * s * s * (2.0 * q + 1.0);
+        return within<How>(q, [&] {
+            const T s = 1.0 - 0.5 * q;
+            return alpha_d * s * s * s * s * (2.0 * q + 1.0);
+        });
     }
 
-    template <Arithmetic T>
-    SURGE_HD T dW_dr(T r) const {
+    template <Arithmetic T, class How = Branching>
+    SURGE_HD T dW_dr(T r, How = {}) const {
         const T q = r * inv_h;
-        if (q >= 2.0) return T(0);
-        const T s = 1.0 - 0.5 * q;
-        return -5.0 * alpha_d * inv_h * q * s * s * s;
+        return within<How>(q, [&] {
+            const T s = 1.0 - 0.5 * q;
+            return -5.0 * alpha_d * inv_h * q * s * s * s;
+        });
+    }
+
+private:
+    // inside() for q < 2, 0 beyond (How: core/arithmetic.hpp).
+    template <class How, Arithmetic T, class Inside>
+    SURGE_HD static T within(T q, Inside inside) {
+        if constexpr (std::is_same_v<How, BranchFree>) {
+            const T a = inside();
+            return select(q >= 2.0, T(0), a);
+        } else {
+            if (q >= 2.0) return T(0);
+            return inside();
+        }
     }
 };
 

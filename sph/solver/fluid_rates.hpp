@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "interactions/pair.hpp"
+#include "solver/kernel_at.hpp"
 #include "solver/neighbourhood.hpp"
 
 namespace surge {
@@ -43,19 +44,16 @@ SURGE_HD SourceOf<Dim, T> source_of(const SourceView<Dim>& s, Index j) {
     return {in_arithmetic<T>(s.v[j]), T(s.m[j]), T(s.rho[j]), T(s.p[j]), T(s.p_rho2[j]), s.body[j] >= 0};
 }
 
-// The pair (i, j) in arithmetic T, from r_ij and r2 = |r_ij|^2 < support^2.
+// The pair (i, j) in arithmetic T, from r_ij, r2 = |r_ij|^2 < support^2 and the kernel there.
 template <class PhysicsT, class T, int Dim = PhysicsT::dim>
-SURGE_HD Pair<Dim, T> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, const SourceOf<Dim, T>& j,
-                                const VecOf<Dim, T>& r_ij, T r2) {
-    using std::sqrt;
+SURGE_HD Pair<Dim, T> make_pair(const PhysicsT&, const ParticleRef<Dim>& i, const SourceOf<Dim, T>& j,
+                                const VecOf<Dim, T>& r_ij, T r2, const KernelAt<T>& k) {
     Pair<Dim, T> q;
-    const T r = sqrt(r2);
     q.r_ij = r_ij;
     q.r2 = r2;
     q.v_ij = in_arithmetic<T>(i.v) - j.v;
-    // The self pair (r = 0) has a zero gradient; dividing by r there would give NaN.
-    q.grad_W = select(r > 0.0, T(phys.kernel.dW_dr(r) / r), T(0.0)) * r_ij;
-    q.W = PhysicsT::needs_W ? phys.kernel.W(r) : T(0.0);
+    q.grad_W = k.grad_over_r * r_ij;
+    q.W = k.W;
     q.m_j = j.m;
     q.rho_i = T(i.rho);
     q.rho_j = j.rho;
@@ -65,6 +63,12 @@ SURGE_HD Pair<Dim, T> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i,
     q.p_rho2_j = j.p_rho2;
     q.j_is_boundary = j.is_boundary;
     return q;
+}
+
+template <class PhysicsT, class T, int Dim = PhysicsT::dim>
+SURGE_HD Pair<Dim, T> make_pair(const PhysicsT& phys, const ParticleRef<Dim>& i, const SourceOf<Dim, T>& j,
+                                const VecOf<Dim, T>& r_ij, T r2) {
+    return make_pair(phys, i, j, r_ij, r2, kernel_at(phys, r2));
 }
 
 template <class PhysicsT, int Dim = PhysicsT::dim>
