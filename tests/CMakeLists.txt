@@ -19,6 +19,7 @@ add_executable(surge_tests
   test_checkpoint_resume.cpp
   test_device_pipeline.cpp
   test_pairwise_rates.cpp
+  test_pair_run.cpp
   test_bad_input.cpp
   test_time_schemes.cpp
   test_verlet_lists.cpp

@@ -25,6 +25,7 @@
 
 #include "solver/fluid_rates.hpp"
 #include "solver/pair_both_sides.hpp"
+#include "solver/pair_run.hpp"
 
 namespace surge {
 
@@ -77,16 +78,27 @@ public:
             // The row's sums in a local of their own: the ghost and dummy search below takes acc's address,
             // which kept it in memory through the row, a store and a reload per pair.
             FluidRates<Dim> row = acc_in;
+            PairRun<Dim> near(support2);
+            const auto fluid_pair = [&](Index j, const Vec<Dim>& r_ij, Real r2, const KernelAt<Real>& k) {
+                add_pair_both_sides<What>(phys, row, mine[j], make_pair(phys, pi, source_of(nb.fluid, j), r_ij, r2, k), m_i);
+            };
             for (Index e = nb.row_start[i]; e < nb.row_start[i + 1]; ++e) {
                 const Index j = nb.neighbours[e];
                 const Vec<Dim> r_ij = pi.x - nb.fluid.x[j];
-                const Real r2 = r_ij.squaredNorm();
-                if (r2 >= support2) continue;
-                add_pair_both_sides<What>(phys, row, mine[j], make_pair(phys, pi, nb.fluid, j, r_ij, r2), m_i);
+                near.offer(phys, j, r_ij, r_ij.squaredNorm(), fluid_pair);
             }
+            near.flush(phys, fluid_pair);
             FluidRates<Dim> acc = row;
-            if (nb.near_walls[i])
-                nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) { add_source<What>(phys, pi, nb.boundary, k, support2, acc); });
+            if (nb.near_walls[i]) {
+                const auto boundary_pair = [&](Index k, const Vec<Dim>& r_ij, Real r2, const KernelAt<Real>& kernel) {
+                    add_pair<What>(phys, acc, make_pair(phys, pi, source_of(nb.boundary, k), r_ij, r2, kernel));
+                };
+                nb.boundary_cells.for_each_candidate(pi.x, [&](Index k) {
+                    const Vec<Dim> r_ij = pi.x - nb.boundary.x[k];
+                    near.offer(phys, k, r_ij, r_ij.squaredNorm(), boundary_pair);
+                });
+                near.flush(phys, boundary_pair);
+            }
             return acc;
         });
     }
