@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "core/power_seven.hpp"
 #include "eos/tait.hpp"
@@ -120,6 +123,32 @@ TEST(Tait, PressureIsTheTaitLawWithPow) {
     }
     const Tait other(TaitParams{1000.0, 24.0, 7.5, 0.0, true});
     EXPECT_EQ(other.tait_pressure(1010.0), other.B * (std::pow(1.01, 7.5) - 1.0));
+}
+
+// update_many is update() on each density to the bit: flags, kept densities and pressures, over the
+// densities a run sees and the edges (the flag's threshold, NaN, zero, out of power_seven's range), with
+// and without the flag and the tension, gamma = 7 and not, and lengths that end inside a chunk.
+TEST(Tait, UpdateManyIsUpdateOnEach) {
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> run(930.0, 1100.0), wide(-100.0, 3000.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> in;
+    for (int k = 0; k < 3001; ++k) in.push_back(k % 10 ? run(rng) : wide(rng));
+    for (double r : {950.0, 1000.0, 0.0, -0.0, nan, 499.0, 2001.0, 1e300, std::nextafter(950.0, 0.0)}) in.push_back(r);
+    for (const Tait& eos : {water(0.95, true), water(0.95, false), water(0.0, true), Tait(TaitParams{1000.0, 24.0, 7.5, 0.95, true})}) {
+        for (std::size_t n : {in.size(), std::size_t{255}, std::size_t{1}}) {
+            std::vector<double> rho(in.begin(), in.begin() + n), p(n, -1.0);
+            std::vector<std::uint8_t> flag(n, 2);
+            eos.update_many(rho.data(), p.data(), flag.data(), static_cast<std::ptrdiff_t>(n));
+            long differ = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const DensityUpdate u = eos.update(in[i]);
+                const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+                differ += flag[i] != u.free_surface || !same(rho[i], u.rho) || !same(p[i], u.p);
+            }
+            EXPECT_EQ(differ, 0) << "gamma " << eos.params.gamma << ", beta " << eos.params.free_surface_ratio << ", n " << n;
+        }
+    }
 }
 
 }  // namespace

@@ -23,6 +23,11 @@
 
 namespace surge {
 
+struct PowerSeven {
+    double s;    // x^7
+    bool exact;  // s is std::pow(x, 7.0) to the bit
+};
+
 #if defined(__FMA__) && !defined(__CUDA_ARCH__)
 namespace power_seven_detail {
 
@@ -73,15 +78,21 @@ inline RoundedPower rounded_power_seven(double x) {
 
 }  // namespace power_seven_detail
 
-inline double power_seven(double x) {
+// s = x^7 where the test above proves it std::pow's value; exact = false where std::pow must be called.
+// No branch: a loop of them vectorises (eos/tait.hpp's update_many). Outside [1/2, 2] s is not used.
+inline PowerSeven try_power_seven(double x) {
     using namespace power_seven_detail;
-    if (!(x >= 0.5 && x <= 2.0)) return std::pow(x, 7.0);
     const RoundedPower r = rounded_power_seven(x);
     const bool power_of_two = (bits(r.s) & 0x000fffffffffffffull) == 0;
-    if (power_of_two || std::fabs(r.t) > 0.48 * r.ulp) return std::pow(x, 7.0);
-    return r.s;
+    return {r.s, (x >= 0.5 && x <= 2.0) && !power_of_two && !(std::fabs(r.t) > 0.48 * r.ulp)};
+}
+
+inline double power_seven(double x) {
+    const PowerSeven q = try_power_seven(x);
+    return q.exact ? q.s : std::pow(x, 7.0);
 }
 #else
+SURGE_HD PowerSeven try_power_seven(double x) { return {std::pow(x, 7.0), true}; }
 SURGE_HD double power_seven(double x) { return std::pow(x, 7.0); }
 #endif
 

@@ -29,6 +29,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 #include "core/device.hpp"
 #include "core/power_seven.hpp"
@@ -79,6 +81,35 @@ struct Tait {
     SURGE_HD DensityUpdate update(Real rho) const {
         const Real kept = free_surface_density(rho);
         return {is_free_surface(rho), kept, pressure(kept)};
+    }
+
+    // update() of rho[0 .. n) in place, with their flags and pressures, to the same bits (host). In two
+    // sweeps: each density's x^7 without a branch, the loop vectorised, then std::pow for the few whose
+    // x^7 that cannot prove (core/power_seven.hpp). One call at a time, the seventh power's chain of
+    // multiply-adds and its branches took 6.6 % of a 2D step on one thread (bench/README.md).
+    void update_many(Real* rho, Real* p, std::uint8_t* free_surface, std::ptrdiff_t n) const {
+        constexpr std::ptrdiff_t chunk = 256;
+        // Locals, so that the stores through rho, p and free_surface need not be assumed to change them.
+        const Real rho0 = params.reference_density, beta_rho0 = params.free_surface_ratio * rho0, b_tait = B;
+        const bool clip = !params.negative_pressure, seventh = params.gamma == 7.0;
+        for (std::ptrdiff_t b = 0; b < n; b += chunk) {
+            const std::ptrdiff_t e = std::min(n, b + chunk);
+            std::uint8_t needs_pow[chunk];
+            for (std::ptrdiff_t i = b; i < e; ++i) {
+                // free_surface_density, is_free_surface and pressure, each written out as above
+                const Real r = rho[i];
+                const bool flagged = r <= beta_rho0;
+                const Real kept = flagged ? rho0 : r;
+                const PowerSeven q = try_power_seven(kept / rho0);
+                const Real tait = b_tait * (q.s - 1.0);  // tait_pressure(kept) where q is exact
+                free_surface[i] = flagged;
+                rho[i] = kept;
+                p[i] = (kept <= beta_rho0 || (tait < 0.0 && clip)) ? 0.0 : tait;
+                needs_pow[i - b] = !(q.exact && seventh);
+            }
+            for (std::ptrdiff_t i = b; i < e; ++i)
+                if (needs_pow[i - b]) p[i] = pressure(rho[i]);
+        }
     }
 
     SURGE_HD Real elastic_energy(Real rho) const {

@@ -25,6 +25,16 @@ void set_density(const Tait& eos, FluidParticles<Dim>& f, Index i, Real rho) {
     f.p[i] = u.p;
 }
 
+// Every particle's density from the continuity value in f.rho, as set_density gives it, in vectorised
+// sweeps (eos/tait.hpp).
+template <int Dim>
+void set_densities(const Tait& eos, FluidParticles<Dim>& f) {
+    const Index n = f.size();
+    constexpr Index block = 1024;
+#pragma omp parallel for schedule(static)
+    for (Index b = 0; b < n; b += block) eos.update_many(&f.rho[b], &f.p[b], &f.free_surface[b], std::min(block, n - b));
+}
+
 // f.v += dt a
 template <int Dim>
 void kick(FluidParticles<Dim>& f, const std::vector<FluidRates<Dim>>& rates, Real dt) {
@@ -42,8 +52,9 @@ void drift(const Tait& eos, const FluidParticles<Dim>& base, const FluidParticle
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
         out.x[i] = drifted(base.x[i], at.v[i], rates[i].xsph_dv, dt);
-        set_density(eos, out, i, drifted_density(base.rho[i], rates[i].drho_dt, dt));
+        out.rho[i] = drifted_density(base.rho[i], rates[i].drho_dt, dt);
     }
+    set_densities(eos, out);
 }
 
 // out = base + dt F, with F the rates evaluated at state `at`: positions move with at's velocity plus

@@ -58,11 +58,11 @@ void two_step_update(const Tait& eos, FluidParticles<Dim>& f, TwoStepHistory<Dim
         const Real rho_n = f.rho[i];
         f.x[i] = drifted_accelerating(f.x[i], v_n, r[i].xsph_dv, r[i].dv_dt, dt);
         f.v[i] = kicked(first_order ? v_n : h.v[i], r[i].dv_dt, span);
-        const Real rho_next = drifted_density(first_order ? rho_n : h.rho[i], r[i].drho_dt, span);
+        f.rho[i] = drifted_density(first_order ? rho_n : h.rho[i], r[i].drho_dt, span);
         h.v[i] = v_n;
         h.rho[i] = rho_n;
-        set_density(eos, f, i, rho_next);
     }
+    set_densities(eos, f);
     h.dt = dt;
 }
 
