@@ -68,13 +68,12 @@ struct Tait {
     // the same bits (core/power_seven.hpp).
     SURGE_HD Real tait_pressure(Real rho) const {
         const Real x = rho / params.reference_density;
-        return B * ((params.gamma == 7.0 ? power_seven(x) : std::pow(x, params.gamma)) - 1.0);
+        return tait_pressure_from(params.gamma == 7.0 ? power_seven(x) : std::pow(x, params.gamma));
     }
 
     SURGE_HD Real pressure(Real rho) const {
         if (is_free_surface(rho)) return 0.0;
-        const Real p = tait_pressure(rho);
-        return (p < 0.0 && !params.negative_pressure) ? 0.0 : p;
+        return clipped(tait_pressure(rho));
     }
 
     // A continuity density rho becomes: flagged (rho0, p = 0) or kept, with its pressure.
@@ -84,28 +83,24 @@ struct Tait {
     }
 
     // update() of rho[0 .. n) in place, with their flags and pressures, to the same bits (host). In two
-    // sweeps: each density's x^7 without a branch, the loop vectorised, then std::pow for the few whose
+    // sweeps: each density's x^7 without a branch, the loop vectorised, then pressure() for the few whose
     // x^7 that cannot prove (core/power_seven.hpp). One call at a time, the seventh power's chain of
     // multiply-adds and its branches took 6.6 % of a 2D step on one thread (bench/README.md).
     void update_many(Real* rho, Real* p, std::uint8_t* free_surface, std::ptrdiff_t n) const {
         constexpr std::ptrdiff_t chunk = 256;
-        // Locals, so that the stores through rho, p and free_surface need not be assumed to change them.
-        const Real rho0 = params.reference_density, beta_rho0 = params.free_surface_ratio * rho0, b_tait = B;
-        const bool clip = !params.negative_pressure, seventh = params.gamma == 7.0;
+        // A local copy, so that the stores through rho, p and free_surface need not be assumed to change it.
+        const Tait eos = *this;
         for (std::ptrdiff_t b = 0; b < n; b += chunk) {
             const std::ptrdiff_t e = std::min(n, b + chunk);
             std::uint8_t needs_pow[chunk];
             for (std::ptrdiff_t i = b; i < e; ++i) {
-                // free_surface_density, is_free_surface and pressure, each written out as above
-                const Real r = rho[i];
-                const bool flagged = r <= beta_rho0;
-                const Real kept = flagged ? rho0 : r;
-                const PowerSeven q = try_power_seven(kept / rho0);
-                const Real tait = b_tait * (q.s - 1.0);  // tait_pressure(kept) where q is exact
-                free_surface[i] = flagged;
+                const Real kept = eos.free_surface_density(rho[i]);
+                const PowerSeven q = try_power_seven(kept / eos.params.reference_density);
+                free_surface[i] = eos.is_free_surface(rho[i]);
+                // pressure(kept) where q is exact and gamma = 7
+                p[i] = eos.is_free_surface(kept) ? 0.0 : eos.clipped(eos.tait_pressure_from(q.s));
                 rho[i] = kept;
-                p[i] = (kept <= beta_rho0 || (tait < 0.0 && clip)) ? 0.0 : tait;
-                needs_pow[i - b] = !(q.exact && seventh);
+                needs_pow[i - b] = !(q.exact && eos.params.gamma == 7.0);
             }
             for (std::ptrdiff_t i = b; i < e; ++i)
                 if (needs_pow[i - b]) p[i] = pressure(rho[i]);
@@ -134,6 +129,13 @@ struct Tait {
     SURGE_HD Real sound_speed(Real rho) const {
         return params.sound_speed * std::pow(rho / params.reference_density, 0.5 * (params.gamma - 1.0));
     }
+
+private:
+    // The Tait law's pressure from (rho / rho0)^gamma.
+    SURGE_HD Real tait_pressure_from(Real x_gamma) const { return B * (x_gamma - 1.0); }
+
+    // Tension kept or, with negative_pressure = false, clipped to zero.
+    SURGE_HD Real clipped(Real p) const { return (p < 0.0 && !params.negative_pressure) ? 0.0 : p; }
 };
 
 }  // namespace surge
