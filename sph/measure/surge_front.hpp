@@ -44,10 +44,19 @@ SURGE_HD double front_or_nan(double largest) {
     return largest > -std::numeric_limits<double>::infinity() ? largest : std::numeric_limits<double>::quiet_NaN();
 }
 
+// Each thread keeps its own running maximum over its particles; the largest of them is the serial
+// loop's maximum exactly (a maximum does not depend on the order it is taken in).
 template <int Dim>
 double surge_front(const FluidView<Dim>& f, const SurgeFrontParams& p) {
     double front = -std::numeric_limits<double>::infinity();
-    for (Index i = 0; i < f.n; ++i) front = std::max(front, front_candidate(f, p, i, front));
+#pragma omp parallel
+    {
+        double mine = -std::numeric_limits<double>::infinity();
+#pragma omp for schedule(static) nowait
+        for (Index i = 0; i < f.n; ++i) mine = std::max(mine, front_candidate(f, p, i, mine));
+#pragma omp critical(surge_front)
+        front = std::max(front, mine);
+    }
     return front_or_nan(front);
 }
 
