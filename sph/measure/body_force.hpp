@@ -46,13 +46,13 @@ struct BodyForce {
         return -(f.m[i] * acc.dv_dt);
     }
 
-    // `sim` must be refreshed (its sources and ghosts belong to the current state). The contributions
+    // `sim` must be refreshed (its ghosts, and the sources that hold them, belong to the current state). The contributions
     // are evaluated in parallel and summed in particle order, as one thread would: a particle out of reach
     // adds an exact zero, so only those in reach are kept, each thread its own in order.
     template <class Sim>
     Vec<Dim> read(const Sim& sim) const {
         const FluidView<Dim> f = view_of(sim.fluid(), sim.fluid_cells());
-        const Neighbourhood<Dim> nb = neighbourhood_of(sim.sources(), sim.source_cells(), sim.walls(), sim.wall_cells());
+        const Neighbourhood<Dim> nb = sim.body_neighbourhood();
         const Index* wall_body = sim.walls().body.data();
         std::vector<std::vector<Vec<Dim>>> found(omp_get_max_threads());
 #pragma omp parallel

@@ -104,7 +104,10 @@ public:
         next_ += interval_;
         if (next_ <= sim.time()) next_ = sim.time() + interval_;
         if constexpr (requires { sim.sample(plan_, values_); }) sim.sample(plan_, values_);
-        else sample_values(sim, plan_, values_);
+        else {
+            if (plan_.reads_sources()) sim.ensure_sources();
+            sample_values(sim, plan_, values_);
+        }
         const double t = sim.time();
         std::size_t k = 0, v = 0;
         auto write = [&](std::size_t count) {

@@ -5,6 +5,7 @@
 // gauges, the velocity probes.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -23,19 +24,24 @@ struct SamplePlan {
     std::vector<BodyForce<Dim>> forces;
     std::vector<WaterGauge<Dim>> gauges;
     std::vector<VelocityProbe<Dim>> velocity;
+
+    // Whether sampling reads the combined source block (sensors on the face) and not only the fluid and
+    // the ghosts.
+    bool reads_sources() const {
+        return std::any_of(pressure.begin(), pressure.end(), [](const auto& p) { return p.on_face; });
+    }
 };
 
-// The plan's values from a refreshed host simulation (its sources and ghosts of the current state).
+// The plan's values from a refreshed host simulation (its sources, when the plan reads them, and ghosts of
+// the current state).
 template <class Sim, int Dim = Sim::Dim>
 void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, std::vector<double>& out) {
     const auto& kernel = sim.physics().kernel;
     const FluidView<Dim> f = view_of(sim.fluid(), sim.fluid_cells());
-    const SourceView<Dim> src = view_of(sim.sources());
-    const CellRanges<Dim> src_cells = sim.source_cells().ranges();
     out.clear();
     if (plan.front) out.push_back(surge_front(f, *plan.front));
     for (const auto& p : plan.pressure)
-        out.push_back(p.on_face ? p.read_on_face(kernel, src, src_cells) : p.read(kernel, f));
+        out.push_back(p.on_face ? p.read_on_face(kernel, view_of(sim.sources()), sim.source_cells().ranges()) : p.read(kernel, f));
     for (const auto& b : plan.forces) {
         const Vec<Dim> F = b.read(sim);
         for (int a = 0; a < Dim; ++a) out.push_back(F[a]);

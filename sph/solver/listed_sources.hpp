@@ -68,6 +68,21 @@ public:
         }
     }
 
+    // The ghosts' velocities again, the ghosts not having moved since gather() (kick-drift-kick's last kick).
+    void copy_ghost_velocities(const Ghosts<Dim>& g) {
+        const Index ng = g.size(), n = static_cast<Index>(block_.x.size());
+        const auto& order = boundary_cells_.order();
+#pragma omp parallel for schedule(static)
+        for (Index k = 0; k < n; ++k)
+            if (order[k] < ng) block_.v[k] = g.v[order[k]];
+    }
+
+    // The ghosts and dummies with their cell list, as a body force reads them (measure/body_force.hpp):
+    // within each cell in the order of the combined block, which sorts them behind the fluid as stably.
+    Neighbourhood<Dim> boundary_neighbourhood(const WallParticles<Dim>& walls, const CellList<Dim>& wall_cells) const {
+        return {view_of(block_), boundary_cells_.ranges(), walls.x.data(), wall_cells.ranges()};
+    }
+
     // The neighbourhood a rate pass reads: the fluid and the boundary's sources, the lists' rows and
     // near-wall flags, the Type I walls (and the lists' wall rows, where they hold them).
     ListedNeighbourhood<Dim> neighbourhood(const VerletLists<Dim>& lists, const WallParticles<Dim>& walls,

@@ -286,6 +286,7 @@ private:
             if (opts_.profile) {
                 sim_.phase_times().print(*opts_.log, wall - progress_.wall_s, r.steps - first_step_);
                 sim_.refresh();  // the sources of the final state (a no-op when the last step left them fresh)
+                if constexpr (requires { sim_.ensure_sources(); }) sim_.ensure_sources();
                 const NeighbourCount nb = count_neighbours(sim_.fluid(), sim_.sources(), sim_.source_cells(),
                                                            sim_.physics().kernel.support_radius());
                 std::snprintf(b, sizeof b,

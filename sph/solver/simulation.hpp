@@ -37,6 +37,7 @@
 #include <omp.h>
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
@@ -181,10 +182,25 @@ public:
     bool fresh() const { return fresh_; }  // rates(), sources() and ghosts belong to the current state
     Index ghost_count() const { return ghosts_.size(); }
     const VerletLists<Dim>* verlet_lists() const { return lists_ ? &*lists_ : nullptr; }  // null: cells
-    // Rates, ghosts and sources of the current state (valid after refresh()).
+    // Rates, ghosts and sources of the current state (valid after refresh(); over Verlet lists without
+    // wall dummies the pass does not read the combined block, and it is gathered only by ensure_sources()).
     const std::vector<FluidRates<Dim>>& rates() const { return rates_n_; }
-    const SourceBlock<Dim>& sources() const { return sources_.block(); }
-    const CellList<Dim>& source_cells() const { return sources_.cells(); }
+    const SourceBlock<Dim>& sources() const { return require_sources().block(); }
+    const CellList<Dim>& source_cells() const { return require_sources().cells(); }
+    // What a body force reads of the current, refreshed state: every ghost and dummy, with the Type I
+    // walls. Over Verlet lists the pass's own block of ghosts and dummies, which holds them in each cell in
+    // the combined block's order (so the same sums), else the combined block.
+    Neighbourhood<Dim> body_neighbourhood() const {
+        if (lists_) return listed_.boundary_neighbourhood(walls_, wall_cells_);
+        return neighbourhood_of(sources(), source_cells(), walls_, wall_cells_);
+    }
+    // The combined block of the current, refreshed state, for the measurements that read it (sensors on
+    // the face, the neighbour count): gathered from its ghosts when the pass skipped it.
+    void ensure_sources() {
+        if (!sources_lag_) return;
+        gather_sources(fluid_);
+        sources_lag_ = false;
+    }
     const CellList<Dim>& wall_cells() const { return wall_cells_; }
     PhaseTimes& phase_times() { return times_; }
     const std::vector<SolidBody<Dim>>& bodies() const { return bodies_; }
@@ -254,7 +270,8 @@ private:
             ghost_maker_.update_velocities(fluid_, ghosts_);
         }
         const auto timed = times_.time(Phase::sources);
-        copy_source_fields(fluid_);
+        if (lists_) listed_.copy_ghost_velocities(ghosts_);       // what a body force reads over lists
+        if (!sources_lag_) copy_source_fields(fluid_);  // lagging: ensure_sources() gathers it with these ghosts
         fresh_ = true;
     }
 
@@ -309,8 +326,10 @@ private:
         } else {
             make_ghosts(f);
         }
-        // Measurements read the combined block of the state a step ends in; the dummies' pressure comes from it.
-        if (&f == &fluid_ || !dummies_.x.empty()) gather_sources(f);
+        // The dummies' pressure comes from the combined block; without dummies the pass does not read it,
+        // and measurements that do gather it for the state a step ends in (ensure_sources()).
+        if (!dummies_.x.empty()) gather_sources(f);
+        else if (&f == &fluid_) sources_lag_ = true;
         {
             const auto timed = times_.time(Phase::sources);
             listed_.gather(grid_, f, ghosts_, dummies_, sources_.block(), [&](Index w) { return sources_.dummy_slot(w); });
@@ -343,8 +362,14 @@ private:
         ghost_maker_.make(f, ghosts_, ghost_parts_);
     }
 
+    const SourceAssembly<Dim>& require_sources() const {
+        if (sources_lag_) throw std::logic_error("the combined source block lags the state: call ensure_sources() first");
+        return sources_;
+    }
+
     // Fluid, ghosts and wall dummies, copied in cell order into the source block.
     void gather_sources(const FluidParticles<Dim>& f) {
+        sources_lag_ = false;
         const auto timed = times_.time(Phase::sources);
         sources_.gather(grid_, f, ghosts_, dummies_);
         dummy_pressure();
@@ -393,6 +418,7 @@ private:
     Real time_ = 0;
     long steps_ = 0;
     bool fresh_ = false;
+    bool sources_lag_ = false;  // the combined block is not the current state's (lists without dummies)
 };
 
 }  // namespace surge
