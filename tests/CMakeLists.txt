@@ -24,6 +24,7 @@ add_executable(surge_tests
   test_time_schemes.cpp
   test_verlet_lists.cpp
   test_surge_front.cpp
+  test_profile.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_include_directories(surge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

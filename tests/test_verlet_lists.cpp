@@ -10,7 +10,6 @@
 #include <cmath>
 #include <random>
 #include <regex>
-#include <sstream>
 
 #include "boundaries/dummy_particles.hpp"
 #include "boundaries/mirror_ghosts.hpp"
@@ -380,36 +379,6 @@ TEST_P(VerletListRuns, RepeatExactlyOnTheSameThreadCount) {
     EXPECT_TRUE(test::measurements(a) == test::measurements(b));
     ASSERT_FALSE(test::final_particles(a).empty());
     EXPECT_TRUE(test::final_particles(a) == test::final_particles(b)) << "the final states differ";
-}
-
-// --profile's closing lines, which read the combined source block that a listed pass without wall dummies
-// does not gather: the neighbour count of the final state as the cell search's run counts it.
-double profiled_neighbours(const std::string& name, const std::vector<std::string>& overrides) {
-    RunOptions o;
-    o.output = test::fresh_output(name);
-    o.write_particles = false;
-    o.build_id = "test-build";
-    o.profile = true;
-    std::ostringstream log;
-    o.log = &log;
-    run_scene(read_scene(test::source("scenes/dam_break_obstacle_2d.toml"), overrides), o);
-    std::smatch m;
-    const std::string text = log.str();
-    EXPECT_NE(text.find("profile (wall time per phase)"), std::string::npos) << name;
-    return std::regex_search(text, m, std::regex("within 2h\\): ([0-9.]+)")) ? std::stod(m[1]) : -1;
-}
-
-TEST(VerletLists, ProfileCountsTheFinalStatesNeighbours) {
-    const std::vector<std::string> base{"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01"};
-    auto listed = base;
-    listed.push_back("neighbours.search=verlet_lists");
-    listed.push_back("time_stepping.scheme=two_step_verlet");
-    auto cells = base;
-    cells.push_back("time_stepping.scheme=two_step_verlet");
-    const double n_cells = profiled_neighbours("profile_cells", cells);
-    ASSERT_GT(n_cells, 10.0);
-    // The two final states differ by round-off, which may carry a pair across 2h: 0.002 a pair here.
-    EXPECT_NEAR(profiled_neighbours("profile_lists", listed), n_cells, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(

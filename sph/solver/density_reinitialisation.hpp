@@ -15,8 +15,11 @@
 // volume at a wall, and a mirrored ghost carries its source's density at the wrong height.
 #pragma once
 
+#include <vector>
+
 #include "eos/hydrostatic_offset.hpp"
 #include "solver/fluid_rates.hpp"
+#include "solver/state_updates.hpp"
 
 namespace surge {
 
@@ -41,6 +44,19 @@ struct ShepardDensityFilter {
             sum_V += VW;
         });
         return sum_rho / sum_V;  // i itself is a source: sum_V > 0
+    }
+
+    // Every fluid particle's density replaced by its filtered value, all of them read before any is
+    // written, with its flag and pressure (host; `filtered` is scratch).
+    template <class Kernel, int Dim>
+    void apply(const Kernel& kernel, const Tait& eos, FluidParticles<Dim>& f, const Neighbourhood<Dim>& nb,
+               std::vector<Real>& filtered) const {
+        const Index n = f.size();
+        filtered.resize(n);
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) filtered[i] = density(kernel, particle_ref(f, i), nb);
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) set_density(eos, f, i, filtered[i]);
     }
 };
 

@@ -8,6 +8,7 @@
 
 #include "boundaries/wall_geometry.hpp"
 #include "core/device.hpp"
+#include "particles/fluid_particles.hpp"
 
 namespace surge {
 
@@ -69,5 +70,15 @@ struct ParticleGuard {
         return out_of_band(rho) || where_is(x) != Whereabouts::inside;
     }
 };
+
+// How many fluid particles the guard flags (host, in parallel): nearly every step none, and the run loop
+// then skips its serial pass that names them.
+template <int Dim>
+long count_flagged(const ParticleGuard<Dim>& g, const FluidParticles<Dim>& f) {
+    long flagged = 0;
+#pragma omp parallel for schedule(static) reduction(+ : flagged)
+    for (Index i = 0; i < f.size(); ++i) flagged += g.flagged(f.x[i], f.rho[i]);
+    return flagged;
+}
 
 }  // namespace surge

@@ -27,11 +27,11 @@ template <int Dim>
 class ListedSources {
 public:
     // Fluid f, ghosts g and dummies d; the dummies' density, pressure and mass from `dummy_fields`,
-    // the block where extrapolate_wall_pressure() put them, at slot dummy_slot(w). The fluid view points
+    // the block where extrapolate_wall_pressure() put them (null without dummies), at slot dummy_slot(w). The fluid view points
     // into f, which must outlive the pass.
     template <class DummySlot>
     void gather(const CellGrid<Dim>& grid, const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d,
-                const SourceBlock<Dim>& dummy_fields, DummySlot dummy_slot) {
+                const SourceBlock<Dim>* dummy_fields, DummySlot dummy_slot) {
         const Index nf = f.size(), ng = g.size(), nd = static_cast<Index>(d.x.size());
         fluid_p_rho2_.resize(nf);
         if (static_cast<Index>(fluid_body_.size()) != nf) fluid_body_.assign(nf, -1);
@@ -59,10 +59,10 @@ public:
             } else {
                 const Index w = s - ng, from = dummy_slot(w);
                 block_.v[k] = Vec<Dim>::Zero();
-                block_.rho[k] = dummy_fields.rho[from];
-                block_.p[k] = dummy_fields.p[from];
-                block_.m[k] = dummy_fields.m[from];
-                block_.p_rho2[k] = dummy_fields.p_rho2[from];
+                block_.rho[k] = dummy_fields->rho[from];
+                block_.p[k] = dummy_fields->p[from];
+                block_.m[k] = dummy_fields->m[from];
+                block_.p_rho2[k] = dummy_fields->p_rho2[from];
                 block_.body[k] = d.body[w];
             }
         }

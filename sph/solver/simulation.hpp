@@ -37,7 +37,6 @@
 #include <omp.h>
 
 #include <optional>
-#include <stdexcept>
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
@@ -159,12 +158,7 @@ public:
     }
 
     // How many particles the run loop's guard must look at (solver/escape_check.hpp).
-    long count_flagged(const ParticleGuard<Dim>& g) const {
-        long flagged = 0;
-#pragma omp parallel for schedule(static) reduction(+ : flagged)
-        for (Index i = 0; i < fluid_.size(); ++i) flagged += g.flagged(fluid_.x[i], fluid_.rho[i]);
-        return flagged;
-    }
+    long count_flagged(const ParticleGuard<Dim>& g) const { return surge::count_flagged(g, fluid_); }
 
     const PhysicsT& physics() const { return phys_; }
     const FluidParticles<Dim>& fluid() const { return fluid_; }
@@ -183,24 +177,19 @@ public:
     Index ghost_count() const { return ghosts_.size(); }
     const VerletLists<Dim>* verlet_lists() const { return lists_ ? &*lists_ : nullptr; }  // null: cells
     // Rates, ghosts and sources of the current state (valid after refresh(); over Verlet lists without
-    // wall dummies the pass does not read the combined block, and it is gathered only by ensure_sources()).
+    // wall dummies the sources only after ensure_sources()).
     const std::vector<FluidRates<Dim>>& rates() const { return rates_n_; }
-    const SourceBlock<Dim>& sources() const { return require_sources().block(); }
-    const CellList<Dim>& source_cells() const { return require_sources().cells(); }
-    // What a body force reads of the current, refreshed state: every ghost and dummy, with the Type I
-    // walls. Over Verlet lists the pass's own block of ghosts and dummies, which holds them in each cell in
-    // the combined block's order (so the same sums), else the combined block.
+    const SourceBlock<Dim>& sources() const { return sources_.block(); }
+    const CellList<Dim>& source_cells() const { return sources_.cells(); }
+    // What a body force reads of the refreshed state: every ghost and dummy, and the Type I walls. Over
+    // Verlet lists the pass's ghost block: in each cell the combined block's order, so the same sums.
     Neighbourhood<Dim> body_neighbourhood() const {
         if (lists_) return listed_.boundary_neighbourhood(walls_, wall_cells_);
         return neighbourhood_of(sources(), source_cells(), walls_, wall_cells_);
     }
-    // The combined block of the current, refreshed state, for the measurements that read it (sensors on
-    // the face, the neighbour count): gathered from its ghosts when the pass skipped it.
-    void ensure_sources() {
-        if (!sources_lag_) return;
-        gather_sources(fluid_);
-        sources_lag_ = false;
-    }
+    // The combined block of the refreshed state, for the measurements that read it (on-face sensors, the
+    // neighbour count), gathered when the pass skipped it.
+    void ensure_sources() { if (sources_.stale()) gather_sources(fluid_); }
     const CellList<Dim>& wall_cells() const { return wall_cells_; }
     PhaseTimes& phase_times() { return times_; }
     const std::vector<SolidBody<Dim>>& bodies() const { return bodies_; }
@@ -270,8 +259,8 @@ private:
             ghost_maker_.update_velocities(fluid_, ghosts_);
         }
         const auto timed = times_.time(Phase::sources);
-        if (lists_) listed_.copy_ghost_velocities(ghosts_);       // what a body force reads over lists
-        if (!sources_lag_) copy_source_fields(fluid_);  // lagging: ensure_sources() gathers it with these ghosts
+        if (lists_) listed_.copy_ghost_velocities(ghosts_);  // what a body force reads over lists
+        copy_source_fields(fluid_);
         fresh_ = true;
     }
 
@@ -293,15 +282,8 @@ private:
         make_ghosts(fluid_);
         gather_sources(fluid_);
         const auto timed = times_.time(Phase::filter);
-        const Neighbourhood<Dim> nb = neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_);
-        const Index n = fluid_.size();
-        filtered_rho_.resize(n);
-        const ShepardDensityFilter& filter = *density_filter_;
-        const auto& kernel = phys_.kernel;
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) filtered_rho_[i] = filter.density(kernel, particle_ref(fluid_, i), nb);
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) set_density(phys_.eos, fluid_, i, filtered_rho_[i]);
+        density_filter_->apply(phys_.kernel, phys_.eos, fluid_,
+                               neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_), filtered_rho_);
     }
 
     // Rates of every fluid particle of state f (What = density: d rho/dt and XSPH only).
@@ -329,10 +311,11 @@ private:
         // The dummies' pressure comes from the combined block; without dummies the pass does not read it,
         // and measurements that do gather it for the state a step ends in (ensure_sources()).
         if (!dummies_.x.empty()) gather_sources(f);
-        else if (&f == &fluid_) sources_lag_ = true;
+        else if (&f == &fluid_) sources_.mark_stale();
         {
             const auto timed = times_.time(Phase::sources);
-            listed_.gather(grid_, f, ghosts_, dummies_, sources_.block(), [&](Index w) { return sources_.dummy_slot(w); });
+            const SourceBlock<Dim>* dummy_fields = dummies_.x.empty() ? nullptr : &sources_.block();
+            listed_.gather(grid_, f, ghosts_, dummies_, dummy_fields, [&](Index w) { return sources_.dummy_slot(w); });
         }
         const auto timed = times_.time(Phase::pairs);
         rate_pass<What>(phys_, f, listed_.neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
@@ -362,14 +345,8 @@ private:
         ghost_maker_.make(f, ghosts_, ghost_parts_);
     }
 
-    const SourceAssembly<Dim>& require_sources() const {
-        if (sources_lag_) throw std::logic_error("the combined source block lags the state: call ensure_sources() first");
-        return sources_;
-    }
-
     // Fluid, ghosts and wall dummies, copied in cell order into the source block.
     void gather_sources(const FluidParticles<Dim>& f) {
-        sources_lag_ = false;
         const auto timed = times_.time(Phase::sources);
         sources_.gather(grid_, f, ghosts_, dummies_);
         dummy_pressure();
@@ -418,7 +395,6 @@ private:
     Real time_ = 0;
     long steps_ = 0;
     bool fresh_ = false;
-    bool sources_lag_ = false;  // the combined block is not the current state's (lists without dummies)
 };
 
 }  // namespace surge

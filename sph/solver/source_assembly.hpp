@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
@@ -23,6 +24,7 @@ public:
     // Sorts fluid f, ghosts g and dummies d into cell order and copies their fields (the dummies'
     // pressure, density and mass are extrapolate_wall_pressure()'s).
     void gather(const CellGrid<Dim>& grid, const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d) {
+        stale_ = false;
         const Index nf = f.size(), ng = g.size();
         const Index n = nf + ng + static_cast<Index>(d.x.size());
         all_x_.resize(n);
@@ -38,8 +40,10 @@ public:
         copy_fields(f, g, d);
     }
 
-    // The fields again, in the order gather() found: the particles have not moved since.
+    // The fields again, in the order gather() found: the particles have not moved since. Nothing while
+    // the block is stale: the next gather() takes the fields with the positions.
     void copy_fields(const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d) {
+        if (stale_) return;
         const Index nf = f.size(), ng = g.size();
         const Index n = nf + ng + static_cast<Index>(d.x.size());
         block_.resize(n);
@@ -85,11 +89,22 @@ public:
         }
     }
 
-    const SourceBlock<Dim>& block() const { return block_; }
-    const CellList<Dim>& cells() const { return cells_; }
+    // The state has moved on without a gather() (a pass over Verlet lists that does not read the block):
+    // block() and cells() refuse until the next one, so a reader that did not ask for it fails at once.
+    void mark_stale() { stale_ = true; }
+    bool stale() const { return stale_; }
+
+    const SourceBlock<Dim>& block() const { return fresh().block_; }
+    const CellList<Dim>& cells() const { return fresh().cells_; }
     Index dummy_slot(Index w) const { return dummy_slot_[w]; }  // the block's slot of dummy w
 
 private:
+    const SourceAssembly& fresh() const {
+        if (stale_) throw std::logic_error("the combined source block lags the state: gather it first (Simulation::ensure_sources)");
+        return *this;
+    }
+
+    bool stale_ = false;
     SourceBlock<Dim> block_;
     CellList<Dim> cells_;
     std::vector<Vec<Dim>> all_x_;    // fluid, ghosts, dummies: the order before sorting
