@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // [neighbours] search = "verlet_lists" (neighbours/neighbour_list.hpp, solver/verlet_lists.hpp): the rows
-// are exactly the pairs within the list radius (an N^2 oracle); the lists stand until a particle has
+// are exactly the pairs within the list radius (an N^2 oracle), and so is their reach; the lists stand until a particle has
 // moved skin / 2; whole runs agree with the cell search to round-off, with builds along the way, and
 // differ from it (the mode really switches); the same thread count repeats a run exactly.
 #include <gtest/gtest.h>
@@ -56,6 +56,7 @@ void expect_rows_are_the_oracles(bool half) {
     list.build(x.data(), n, cells.ranges(), radius, [&](Index i, Index j) { return !half || j > i; });
     ASSERT_EQ(list.rows(), n);
     long pairs = 0;
+    Index reach = 0;  // one past the largest partner of rows 0 .. i
     for (Index i = 0; i < n; ++i) {
         std::vector<Index> row(list.neighbours() + list.row_start()[i], list.neighbours() + list.row_start()[i + 1]);
         std::sort(row.begin(), row.end());
@@ -63,6 +64,8 @@ void expect_rows_are_the_oracles(bool half) {
         for (Index j = 0; j < n; ++j)
             if ((x[i] - x[j]).norm() < radius && (!half || j > i)) oracle.push_back(j);
         ASSERT_EQ(row, oracle) << "row " << i;
+        if (!oracle.empty()) reach = std::max(reach, oracle.back() + 1);
+        ASSERT_EQ(list.reach()[i], reach) << "row " << i;
         pairs += static_cast<long>(oracle.size());
     }
     EXPECT_GT(pairs, 5L * n) << "the cloud is too sparse to test anything";
@@ -365,6 +368,10 @@ TEST_P(VerletListRuns, AgreeWithTheCellSearchToRoundOffWhileBuildingAgain) {
         once.push_back("neighbours.pair_evaluation=once");
         const auto pairs_once = run("lists_once_" + tag, c.scene, once, threads);
         EXPECT_LT(test::worst_relative_difference(pairs_once, ref), 1e-9) << tag << " pairs once";
+        if (threads == 2) {  // ranges so short that a thread's rows reach past the next thread's range
+            const auto five = run("lists_once_" + std::string(c.name) + "_t5", c.scene, once, 5);
+            EXPECT_LT(test::worst_relative_difference(five, ref), 1e-9) << c.name << " pairs once, 5 threads";
+        }
     }
     EXPECT_EQ(list_builds(run("lists_none_" + std::string(c.name), c.scene, c.overrides, 1)), -1)
         << "run.json names list builds of a run without lists";

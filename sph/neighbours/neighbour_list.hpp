@@ -38,6 +38,7 @@ public:
         const Real radius2 = radius * radius;
         row_start_.resize(n + 1);
         row_start_[0] = 0;
+        reach_.resize(n);
         scratch_.resize(omp_get_max_threads());
 #pragma omp parallel
         {
@@ -49,15 +50,21 @@ public:
             mine.clear();
             for (Index i = begin; i < end; ++i) {
                 const std::size_t before = mine.size();
+                Index past = 0;  // one past the row's largest entry
                 cells.for_each_candidate(x[i], [&](Index j) {
-                    if ((x[i] - y[j]).squaredNorm() < radius2 && keep(i, j)) mine.push_back(j);
+                    if ((x[i] - y[j]).squaredNorm() < radius2 && keep(i, j)) {
+                        mine.push_back(j);
+                        past = std::max(past, j + 1);
+                    }
                 });
                 row_start_[i + 1] = static_cast<Index>(mine.size() - before);
+                reach_[i] = past;
             }
 #pragma omp barrier
 #pragma omp single
             {
                 for (Index i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
+                for (Index i = 1; i < n; ++i) reach_[i] = std::max(reach_[i], reach_[i - 1]);
                 neighbours_.resize(row_start_[n]);
             }
             std::copy(mine.begin(), mine.end(), neighbours_.begin() + row_start_[begin]);
@@ -68,8 +75,12 @@ public:
     Index size() const { return static_cast<Index>(neighbours_.size()); }  // entries in all rows
     const Index* row_start() const { return row_start_.data(); }           // rows() + 1 entries
     const Index* neighbours() const { return neighbours_.data(); }
+    // reach()[i]: one past the largest entry of rows 0 .. i (0 while they are all empty), so the entries
+    // of rows [0, e) all lie below reach()[e - 1]: the part of the points a range of rows can write to
+    // (solver/pairwise_rates.hpp).
+    const Index* reach() const { return reach_.data(); }
     std::size_t bytes() const {
-        std::size_t entries = row_start_.capacity() + neighbours_.capacity();
+        std::size_t entries = row_start_.capacity() + neighbours_.capacity() + reach_.capacity();
         for (const auto& s : scratch_) entries += s.capacity();
         return entries * sizeof(Index);
     }
@@ -81,6 +92,7 @@ private:
 
     std::vector<Index> row_start_;
     std::vector<Index> neighbours_;
+    std::vector<Index> reach_;  // one per row
     std::vector<std::vector<Index>> scratch_;  // per thread: its rows, before they are copied into place
 };
 

@@ -89,7 +89,7 @@ public:
                                            const CellList<Dim>& wall_cells) const {
         const NeighbourList<Dim>& list = lists.list();
         const NeighbourList<Dim>* wall_list = lists.wall_list();
-        return {fluid_,           view_of(block_),          list.row_start(), list.neighbours(), lists.near_walls(),
+        return {fluid_,           view_of(block_),          list.row_start(), list.neighbours(), list.reach(), lists.near_walls(),
                 boundary_cells_.ranges(), walls.x.data(), wall_cells.ranges(),
                 wall_list ? wall_list->row_start() : nullptr, wall_list ? wall_list->neighbours() : nullptr};
     }

@@ -46,6 +46,7 @@ struct ListedNeighbourhood {
     SourceView<Dim> boundary;  // ghosts and dummies, in boundary_cells' order
     const Index* row_start;    // fluid i's row: neighbours[row_start[i] .. row_start[i + 1])
     const Index* neighbours;
+    const Index* row_reach;    // row_reach[i]: one past the largest neighbour of rows 0 .. i
     const std::uint8_t* near_walls;  // 0: fluid i cannot reach a ghost, dummy or wall particle (skips their searches)
     CellRanges<Dim> boundary_cells;  // its slot k is the boundary view's k
     const Vec<Dim>* wall_x;

@@ -15,7 +15,10 @@
 // between counts. Each thread takes one contiguous range of particles: equal counts over the cells, and
 // over Verlet lists equal numbers of listed pairs (the rows' lengths differ along the cell order: fewer
 // neighbours at the free surface and the walls), so that neither thread waits long at the end of the pass
-// for the other.
+// for the other. A thread's own rates cover only the particles its rows can reach, from its first row up
+// to the largest j they list (over the cells: up to the last particle), and each thread adds up the
+// sums of its own range: apart from the few particles past a range's end that its rows reach, no cache
+// line of rates is written by one core and read by the other (bench/README.md).
 #pragma once
 
 #include <omp.h>
@@ -37,6 +40,16 @@ inline Index equal_pairs_start(const Index* row_start, Index n, int t, int threa
     return static_cast<Index>(std::lower_bound(row_start, row_start + n, share) - row_start);
 }
 
+// One thread's partial rates of particles [first, end), particle j's at data[j - first].
+template <int Dim>
+struct RatesWindow {
+    FluidRates<Dim>* data = nullptr;
+    Index first = 0, end = 0;
+
+    bool covers(Index j) const { return j >= first && j < end; }
+    FluidRates<Dim>& operator[](Index j) const { return data[j - first]; }
+};
+
 template <class PhysicsT>
 class PairwiseRates {
 public:
@@ -50,7 +63,8 @@ public:
                   const std::vector<Index>& origin, std::vector<FluidRates<Dim>>& rates) {
         const Index n = f.size();
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
-        run<What>(phys, f, nb, rates, equal_counts, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
+        const auto to_the_last = [&](Index) { return n; };  // a row's partners: anywhere after it in the cells around
+        run<What>(phys, f, nb, rates, equal_counts, to_the_last, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
             FluidRates<Dim> acc = acc_in;  // a local copy: GCC need not assume that the stores to mine[j] change it
             nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
                 const Index j = origin[k];
@@ -74,7 +88,8 @@ public:
                   std::vector<FluidRates<Dim>>& rates) {
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
-        run<What>(phys, f, nb, rates, equal_pairs, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
+        const auto listed_reach = [&](Index end) { return nb.row_reach[end - 1]; };
+        run<What>(phys, f, nb, rates, equal_pairs, listed_reach, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
             // The row's sums in a local of their own: the ghost and dummy search below takes acc's address,
             // which kept it in memory through the row, a store and a reload per pair.
             FluidRates<Dim> row = acc_in;
@@ -118,34 +133,40 @@ private:
     // Flattened, so that the row's body is inlined into the loop: called once a row, it returned its sums
     // through memory (bench/README.md).
     template <class Pairs>
-    __attribute__((flatten)) static void rows(const FluidParticles<Dim>& f, Index begin, Index end, std::vector<FluidRates<Dim>>& mine,
+    __attribute__((flatten)) static void rows(const FluidParticles<Dim>& f, Index begin, Index end, const RatesWindow<Dim>& mine,
                                               Pairs& pairs) {
         for (Index i = begin; i < end; ++i) mine[i] = pairs(i, particle_ref(f, i), f.m[i], mine[i], mine);
     }
 
     // pairs(i, p_i, m_i, acc, mine) returns acc plus i's pairs, and adds their j sides to this thread's `mine`;
-    // then the threads' sums are added up in thread order, with the walls and gravity.
-    // first(n, t, threads): where thread t's range of particles begins.
-    template <RatesOf What, class NB, class First, class Pairs>
+    // then each thread adds up the threads' sums of its own range in thread order, with the walls and
+    // gravity; a thread whose rows did not reach a particle gives it an exact zero, as if it had summed it.
+    // first(n, t, threads): where thread t's range of particles begins; reach(end): one past the largest
+    // j that rows before `end` pair with.
+    template <RatesOf What, class NB, class First, class Reach, class Pairs>
     void run(const PhysicsT& phys, const FluidParticles<Dim>& f, const NB& nb, std::vector<FluidRates<Dim>>& rates,
-             First&& first, Pairs&& pairs) {
+             First&& first, Reach&& reach, Pairs&& pairs) {
         const Index n = f.size();
         partial_.resize(omp_get_max_threads());
+        windows_.resize(omp_get_max_threads());
         rates.resize(n);
 #pragma omp parallel
         {
             const int me = omp_get_thread_num();
             const int threads = omp_get_num_threads();
+            const Index begin = first(n, me, threads), end = me + 1 == threads ? n : first(n, me + 1, threads);
+            const Index window_end = begin == end ? end : std::max(end, reach(end));
             std::vector<FluidRates<Dim>>& mine = partial_[me];
-            mine.assign(n, FluidRates<Dim>{});
-            const Index end = me + 1 == threads ? n : first(n, me + 1, threads);
-            rows(f, first(n, me, threads), end, mine, pairs);
+            if (mine.size() < static_cast<std::size_t>(window_end - begin)) mine.resize(window_end - begin);
+            std::fill_n(mine.begin(), window_end - begin, FluidRates<Dim>{});
+            windows_[me] = {mine.data(), begin, window_end};
+            rows(f, begin, end, windows_[me], pairs);
 #pragma omp barrier
-#pragma omp for schedule(static)
-            for (Index i = 0; i < n; ++i) {
-                FluidRates<Dim> sum = partial_[0][i];
+            const FluidRates<Dim> none{};
+            for (Index i = begin; i < end; ++i) {
+                FluidRates<Dim> sum = windows_[0].covers(i) ? windows_[0][i] : none;
                 for (int t = 1; t < threads; ++t) {
-                    const FluidRates<Dim>& r = partial_[t][i];
+                    const FluidRates<Dim>& r = windows_[t].covers(i) ? windows_[t][i] : none;
                     sum.dv_dt += r.dv_dt;
                     sum.drho_dt += r.drho_dt;
                     sum.xsph_dv += r.xsph_dv;
@@ -156,7 +177,8 @@ private:
         }
     }
 
-    std::vector<std::vector<FluidRates<Dim>>> partial_;  // one per thread
+    std::vector<std::vector<FluidRates<Dim>>> partial_;  // one per thread, over its window
+    std::vector<RatesWindow<Dim>> windows_;               // where each thread's partial rates lie
 };
 
 }  // namespace surge

@@ -75,17 +75,18 @@ ResourceEstimate estimate_resources(const Scene& s) {
     const double per_particle = d == 2 ? bytes_per_particle_2d : bytes_per_particle_3d;
     e.bytes = fixed_bytes + per_particle * e.fluid_particles + bytes_per_surface_particle * e.boundary_particles +
               bytes_per_cell * e.cells;
-    // Pairs evaluated once: each thread sums into rates of its own for every particle (solver/pairwise_rates.hpp).
+    // Pairs evaluated once: each thread sums into rates of its own for the particles its rows reach, at most
+    // every particle (solver/pairwise_rates.hpp).
     if (s.neighbours.pair_evaluation == PairEvaluation::once)
         e.bytes += e.fluid_particles * omp_get_max_threads() * double(d == 2 ? sizeof(FluidRates<2>) : sizeof(FluidRates<3>));
     // Verlet lists (solver/verlet_lists.hpp): a row of the lattice's neighbours within 2h + skin and its
-    // copy in the build's per-thread buffers (grown by doubling: up to twice the entries), its start, the
-    // positions of the build, and the slot of the second source block (fluid first).
+    // copy in the build's per-thread buffers (grown by doubling: up to twice the entries), its start and
+    // reach, the positions of the build, and the slot of the second source block (fluid first).
     if (s.neighbours.search == NeighbourSearch::verlet_lists) {
         const double r = 2 * h * (1 + s.neighbours.skin) / dx;  // in spacings
         const double entries = d == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
         const double slot = (2 * d + 4) * sizeof(Real) + sizeof(surge::Index);
-        e.bytes += e.fluid_particles * ((3 * entries + 1) * sizeof(surge::Index) + d * sizeof(Real) + slot);
+        e.bytes += e.fluid_particles * ((3 * entries + 2) * sizeof(surge::Index) + d * sizeof(Real) + slot);
     }
     return e;
 }
