@@ -23,6 +23,7 @@ add_executable(surge_tests
   test_bad_input.cpp
   test_time_schemes.cpp
   test_verlet_lists.cpp
+  test_neighbour_list.cpp
   test_surge_front.cpp
   test_profile.cpp
 )

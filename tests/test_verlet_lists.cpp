@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// [neighbours] search = "verlet_lists" (neighbours/neighbour_list.hpp, solver/verlet_lists.hpp): the rows
-// are exactly the pairs within the list radius (an N^2 oracle), and so is their reach; the lists stand until a particle has
-// moved skin / 2; whole runs agree with the cell search to round-off, with builds along the way, and
+// [neighbours] search = "verlet_lists" (solver/verlet_lists.hpp; the rows themselves: test_neighbour_list.cpp):
+// pairs once splits the rows by listed pairs; the lists stand until a particle has moved skin / 2; whole runs agree with the cell search to round-off, with builds along the way, and
 // differ from it (the mode really switches); the same thread count repeats a run exactly.
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -26,69 +25,12 @@
 #include "support/paths.hpp"
 #include "support/run_difference.hpp"
 #include "support/run_files.hpp"
+#include "support/sorted_cloud.hpp"
 
 namespace surge {
 namespace {
 
-// n random positions in the unit box, sorted into the cell order of a grid for `radius`, with its list.
-template <int Dim>
-std::vector<Vec<Dim>> sorted_cloud(int n, unsigned seed, Real radius, CellList<Dim>& cells) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<Real> u(0.0, 1.0);
-    std::vector<Vec<Dim>> x(n);
-    for (auto& p : x)
-        for (int a = 0; a < Dim; ++a) p[a] = u(rng);
-    const auto grid = CellGrid<Dim>::covering(Vec<Dim>::Zero(), Vec<Dim>::Ones(), radius);
-    cells.build(grid, x);
-    std::vector<Vec<Dim>> sorted;
-    for (Index k : cells.order()) sorted.push_back(x[k]);
-    cells.build(grid, sorted);
-    return sorted;
-}
-
-template <int Dim>
-void expect_rows_are_the_oracles(bool half) {
-    const Real radius = Dim == 2 ? 0.13 : 0.16;  // about 37 (2D) and 34 (3D) neighbours inside the box
-    CellList<Dim> cells;
-    const auto x = sorted_cloud<Dim>(Dim == 2 ? 700 : 2000, 7, radius, cells);
-    NeighbourList<Dim> list;
-    const Index n = static_cast<Index>(x.size());
-    list.build(x.data(), n, cells.ranges(), radius, [&](Index i, Index j) { return !half || j > i; });
-    ASSERT_EQ(list.rows(), n);
-    long pairs = 0;
-    Index reach = 0;  // one past the largest partner of rows 0 .. i
-    for (Index i = 0; i < n; ++i) {
-        std::vector<Index> row(list.neighbours() + list.row_start()[i], list.neighbours() + list.row_start()[i + 1]);
-        std::sort(row.begin(), row.end());
-        std::vector<Index> oracle;
-        for (Index j = 0; j < n; ++j)
-            if ((x[i] - x[j]).norm() < radius && (!half || j > i)) oracle.push_back(j);
-        ASSERT_EQ(row, oracle) << "row " << i;
-        if (!oracle.empty()) reach = std::max(reach, oracle.back() + 1);
-        ASSERT_EQ(list.reach()[i], reach) << "row " << i;
-        pairs += static_cast<long>(oracle.size());
-    }
-    EXPECT_GT(pairs, 5L * n) << "the cloud is too sparse to test anything";
-}
-
-TEST(NeighbourList, RowsAreTheNSquaredOraclesPairs2D) { expect_rows_are_the_oracles<2>(false); }
-TEST(NeighbourList, RowsAreTheNSquaredOraclesPairs3D) { expect_rows_are_the_oracles<3>(false); }
-TEST(NeighbourList, HalfRowsHoldTheLaterPartnerOnly2D) { expect_rows_are_the_oracles<2>(true); }
-TEST(NeighbourList, HalfRowsHoldTheLaterPartnerOnly3D) { expect_rows_are_the_oracles<3>(true); }
-
-TEST(NeighbourList, TheSameRowsOnAnyThreadCount) {
-    CellList<3> cells;
-    const auto x = sorted_cloud<3>(900, 3, 0.13, cells);
-    auto rows = [&](int threads) {
-        const int before = omp_get_max_threads();
-        omp_set_num_threads(threads);
-        NeighbourList<3> list;
-        list.build(x.data(), static_cast<Index>(x.size()), cells.ranges(), 0.13, [](Index, Index) { return true; });
-        omp_set_num_threads(before);
-        return std::vector<Index>(list.neighbours(), list.neighbours() + list.size());
-    };
-    EXPECT_EQ(rows(1), rows(2));
-}
+using test::sorted_cloud;
 
 // Pairs once over the lists splits the particles into one range per thread by listed pairs: each range
 // holds its share of the entries to within one row, the ranges tile [0, n), and a thread count above the
