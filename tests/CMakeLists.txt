@@ -25,6 +25,7 @@ add_executable(surge_tests
   test_verlet_lists.cpp
   test_neighbour_list.cpp
   test_surge_front.cpp
+  test_gauge_reader.cpp
   test_profile.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -83,6 +83,7 @@ public:
                 cols.push_back(g.name + " [m]");
             }
             add(resume, folder, "gauges", cols);
+            gauge_reader_ = GaugeReader<Dim>(sim.physics().kernel, plan_.gauges);
         }
         if (!spec.velocity.empty()) {
             std::vector<std::string> cols;
@@ -106,7 +107,7 @@ public:
         if constexpr (requires { sim.sample(plan_, values_); }) sim.sample(plan_, values_);
         else {
             if (plan_.reads_sources()) sim.ensure_sources();
-            sample_values(sim, plan_, values_);
+            sample_values(sim, plan_, gauge_reader_, values_);
         }
         const double t = sim.time();
         std::size_t k = 0, v = 0;
@@ -148,6 +149,7 @@ private:
     double interval_;
     double next_ = 0;
     SamplePlan<Dim> plan_;
+    GaugeReader<Dim> gauge_reader_;  // the plan's gauges, read on every thread
     std::vector<CsvSeries> series_;
     std::vector<std::string> files_;
     std::vector<double> values_;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "measure/body_force.hpp"
+#include "measure/gauge_reader.hpp"
 #include "measure/pressure_sensor.hpp"
 #include "measure/surge_front.hpp"
 #include "measure/velocity_probe.hpp"
@@ -33,9 +34,9 @@ struct SamplePlan {
 };
 
 // The plan's values from a refreshed host simulation (its sources, when the plan reads them, and ghosts of
-// the current state).
+// the current state); `gauges` is the plan's gauges as a GaugeReader.
 template <class Sim, int Dim = Sim::Dim>
-void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, std::vector<double>& out) {
+void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, GaugeReader<Dim>& gauges, std::vector<double>& out) {
     const auto& kernel = sim.physics().kernel;
     const FluidView<Dim> f = view_of(sim.fluid(), sim.fluid_cells());
     out.clear();
@@ -46,7 +47,7 @@ void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, std::vector<doub
         const Vec<Dim> F = b.read(sim);
         for (int a = 0; a < Dim; ++a) out.push_back(F[a]);
     }
-    for (const auto& g : plan.gauges) out.push_back(g.read(kernel, f));
+    gauges.read(kernel, f, out);
     for (const auto& v : plan.velocity) out.push_back(v.read(kernel, f));
 }
 

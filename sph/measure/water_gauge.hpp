@@ -17,16 +17,28 @@ struct WaterGauge {
     Vec<Dim> base;   // the gauge's horizontal position, vertical coordinate = floor [m]
     double top;      // [m] upper end of the integration
 
+    // The midpoint rule's step [m].
     template <class Kernel>
-    SURGE_HD double read(const Kernel& kernel, const FluidView<Dim>& f) const {
-        const double dz = 0.25 * kernel.h;
+    SURGE_HD double step(const Kernel& kernel) const { return 0.25 * kernel.h; }
+
+    // Calls at(x) for each point of the integration, bottom to top: what read() sums, and the points a
+    // host reader spreads over its threads (measure/gauge_reader.hpp).
+    template <class Kernel, class At>
+    SURGE_HD void for_each_point(const Kernel& kernel, At&& at) const {
+        const double dz = step(kernel);
         const double start = base[Dim - 1] - kernel.support_radius();
-        double H = 0;
         Vec<Dim> x = base;
         for (double z = start + 0.5 * dz; z < top; z += dz) {
             x[Dim - 1] = z;
-            H += sample_point(kernel, f, x).kernel_sum * dz;
+            at(x);
         }
+    }
+
+    template <class Kernel>
+    SURGE_HD double read(const Kernel& kernel, const FluidView<Dim>& f) const {
+        const double dz = step(kernel);
+        double H = 0;
+        for_each_point(kernel, [&](const Vec<Dim>& x) { H += sample_point(kernel, f, x).kernel_sum * dz; });
         return H;
     }
 };
