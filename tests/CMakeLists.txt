@@ -26,6 +26,7 @@ add_executable(surge_tests
   test_neighbour_list.cpp
   test_surge_front.cpp
   test_gauge_reader.cpp
+  test_guard_predicate.cpp
   test_profile.cpp
 )
 target_link_libraries(surge_tests PRIVATE surge_sph GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

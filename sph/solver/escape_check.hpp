@@ -4,7 +4,9 @@
 // as water leaves interFoam's atmosphere).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "boundaries/wall_geometry.hpp"
 #include "core/device.hpp"
@@ -20,12 +22,13 @@ struct EscapeParams {
     double ceiling;    // [m] height above which an open tank's particle has left for good
 };
 
-// True when x is deeper than `tolerance` inside the box.
+// True when x is deeper than `tolerance` inside the box (a NaN coordinate counts as inside). | and not
+// ||, here and in ParticleGuard: no branch, so a loop over the particles vectorises.
 template <int Dim>
 SURGE_HD bool deep_inside(const Vec<Dim>& x, const Box<Dim>& b, double tolerance) {
-    for (int a = 0; a < Dim; ++a)
-        if (x[a] <= b.lo[a] + tolerance || x[a] >= b.hi[a] - tolerance) return false;
-    return true;
+    bool off = false;
+    for (int a = 0; a < Dim; ++a) off |= (x[a] <= b.lo[a] + tolerance) | (x[a] >= b.hi[a] - tolerance);
+    return !off;
 }
 
 template <int Dim>
@@ -65,19 +68,53 @@ struct ParticleGuard {
         return (e < 0 ? -e : e) > density_band;
     }
 
-    // The particle needs the guard's attention (a stop, or a removal).
+    // The particle needs the guard's attention (a stop, or a removal): out_of_band(rho) or where_is(x) not
+    // inside (tests/test_guard_predicate.cpp checks the one against the other).
     SURGE_HD bool flagged(const Vec<Dim>& x, double rho) const {
-        return out_of_band(rho) || where_is(x) != Whereabouts::inside;
+        bool out = outside_tank_or_band(x, rho);
+        for (int b = 0; b < n_obstacles; ++b) out |= deep_inside(x, obstacles[b], escape.tolerance);
+        return out;
+    }
+
+    // flagged() but for the obstacles, without a branch. Outside the tank: a coordinate not finite, below
+    // the floor, beside the tank's footprint (through a side wall, or gone over it), above the top of a
+    // closed tank or above an open one's ceiling. (whereabouts() tests the sum of the coordinates for
+    // finite; the two differ only where the sum overflows, far outside any tank.)
+    SURGE_HD bool outside_tank_or_band(const Vec<Dim>& x, double rho) const {
+        constexpr int up = Dim - 1;
+        const double tol = escape.tolerance;
+        bool finite = true, beside = false;
+        for (int a = 0; a < Dim; ++a) finite &= std::isfinite(x[a]);
+        for (int a = 0; a < up; ++a) beside |= (x[a] < tank.lo[a] - tol) | (x[a] > tank.hi[a] + tol);
+        const bool above = x[up] > tank.hi[up] + tol;
+        return !finite | (x[up] < tank.lo[up] - tol) | beside | (above & (!escape.open_top | (x[up] > escape.ceiling))) |
+               out_of_band(rho);
     }
 };
 
 // How many fluid particles the guard flags (host, in parallel): nearly every step none, and the run loop
-// then skips its serial pass that names them.
+// then skips its serial pass that names them. flagged() in blocks, the tank and the density band in
+// one sweep, then a sweep per obstacle: each a vectorised loop (a particle at a time, the obstacles'
+// loop inside, it was not; 4 ns a particle, 2 % of a 2D step).
 template <int Dim>
 long count_flagged(const ParticleGuard<Dim>& g, const FluidParticles<Dim>& f) {
+    constexpr Index block = 512;
+    const Index n = f.size();
     long flagged = 0;
 #pragma omp parallel for schedule(static) reduction(+ : flagged)
-    for (Index i = 0; i < f.size(); ++i) flagged += g.flagged(f.x[i], f.rho[i]);
+    for (Index b = 0; b < n; b += block) {
+        const Index m = std::min(block, n - b);
+        const Vec<Dim>* x = f.x.data() + b;
+        const Real* rho = f.rho.data() + b;
+        std::int64_t out[block];  // 64 bits, as wide as the doubles read: GCC 12 vectorises no narrower
+        for (Index k = 0; k < m; ++k) out[k] = g.outside_tank_or_band(x[k], rho[k]);
+        for (int o = 0; o < g.n_obstacles; ++o) {
+            const Box<Dim> box = g.obstacles[o];
+            const double tol = g.escape.tolerance;
+            for (Index k = 0; k < m; ++k) out[k] |= deep_inside(x[k], box, tol);
+        }
+        for (Index k = 0; k < m; ++k) flagged += out[k];
+    }
     return flagged;
 }
 
