@@ -31,16 +31,34 @@ SURGE_HD bool deep_inside(const Vec<Dim>& x, const Box<Dim>& b, double tolerance
     return !off;
 }
 
+// Where x lies against the tank's planes, each a comparison without a branch: what whereabouts() and
+// the guard's per-step count (ParticleGuard::outside_tank_or_band) decide from.
+struct TankSides {
+    bool finite;        // the coordinates' sum is finite (no NaN, no infinity)
+    bool below;         // under the floor, beyond the tolerance
+    bool beside;        // outside the tank's footprint
+    bool above;         // over the tank's top
+    bool over_ceiling;  // over an open tank's ceiling
+};
+
+template <int Dim>
+SURGE_HD TankSides tank_sides(const Vec<Dim>& x, const Box<Dim>& tank, const EscapeParams& p) {
+    constexpr int up = Dim - 1;
+    double sum = x[0];  // not Eigen's sum(), which kept the count's loop scalar (in 3D it adds x1 + x2 first)
+    for (int a = 1; a < Dim; ++a) sum += x[a];
+    bool beside = false;
+    for (int a = 0; a < up; ++a) beside |= (x[a] < tank.lo[a] - p.tolerance) | (x[a] > tank.hi[a] + p.tolerance);
+    return {std::isfinite(sum), x[up] < tank.lo[up] - p.tolerance, beside, x[up] > tank.hi[up] + p.tolerance,
+            x[up] > p.ceiling};
+}
+
 template <int Dim>
 SURGE_HD Whereabouts whereabouts(const Vec<Dim>& x, const Box<Dim>& tank, const EscapeParams& p) {
-    constexpr int up = Dim - 1;
-    if (!std::isfinite(x.sum())) return Whereabouts::through_wall;
-    bool beside = false;  // outside the tank's footprint
-    for (int a = 0; a < up; ++a) beside |= x[a] < tank.lo[a] - p.tolerance || x[a] > tank.hi[a] + p.tolerance;
-    const bool above = x[up] > tank.hi[up] + p.tolerance;
-    if (p.open_top && above && (beside || x[up] > p.ceiling)) return Whereabouts::escaped;
-    if (x[up] < tank.lo[up] - p.tolerance || (above && !p.open_top)) return Whereabouts::through_wall;
-    if (beside && !above) return Whereabouts::through_wall;
+    const TankSides s = tank_sides(x, tank, p);
+    if (!s.finite) return Whereabouts::through_wall;
+    if (p.open_top && s.above && (s.beside || s.over_ceiling)) return Whereabouts::escaped;
+    if (s.below || (s.above && !p.open_top)) return Whereabouts::through_wall;
+    if (s.beside && !s.above) return Whereabouts::through_wall;
     return Whereabouts::inside;
 }
 
@@ -76,19 +94,12 @@ struct ParticleGuard {
         return out;
     }
 
-    // flagged() but for the obstacles, without a branch. Outside the tank: a coordinate not finite, below
-    // the floor, beside the tank's footprint (through a side wall, or gone over it), above the top of a
-    // closed tank or above an open one's ceiling. (whereabouts() tests the sum of the coordinates for
-    // finite; the two differ only where the sum overflows, far outside any tank.)
+    // flagged() but for the obstacles, without a branch: whereabouts() is not inside when the sum is not
+    // finite, x is below the floor or beside the footprint (through a side wall, or gone over it), or
+    // above the top of a closed tank or above an open one's ceiling.
     SURGE_HD bool outside_tank_or_band(const Vec<Dim>& x, double rho) const {
-        constexpr int up = Dim - 1;
-        const double tol = escape.tolerance;
-        bool finite = true, beside = false;
-        for (int a = 0; a < Dim; ++a) finite &= std::isfinite(x[a]);
-        for (int a = 0; a < up; ++a) beside |= (x[a] < tank.lo[a] - tol) | (x[a] > tank.hi[a] + tol);
-        const bool above = x[up] > tank.hi[up] + tol;
-        return !finite | (x[up] < tank.lo[up] - tol) | beside | (above & (!escape.open_top | (x[up] > escape.ceiling))) |
-               out_of_band(rho);
+        const TankSides s = tank_sides(x, tank, escape);
+        return !s.finite | s.below | s.beside | (s.above & (!escape.open_top | s.over_ceiling)) | out_of_band(rho);
     }
 };
 
