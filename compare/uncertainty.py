@@ -16,7 +16,8 @@ import re
 
 import numpy as np
 
-from gci import (FORMAL_ORDER, FORMAL_ORDER_REASON, NEGLIGIBLE, P_MIN, SAFETY_FACTOR_THREE, SAFETY_FACTOR_TWO, _finite, grid_convergence, has_number)
+from gci import (FORMAL_ORDER, FORMAL_ORDER_REASON, NEGLIGIBLE, P_MIN, SAFETY_FACTOR_THREE, SAFETY_FACTOR_TWO, _finite, grid_convergence, has_number,
+                 observed_order)
 
 AGREE = "agree within uncertainty"
 DIFFER = "differ beyond uncertainty"

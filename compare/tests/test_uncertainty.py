@@ -4,6 +4,7 @@ on made-up series with known answers and on metric values stored from a real cam
 import json
 import math
 
+import numpy as np
 import pytest
 
 import gci
@@ -45,6 +46,27 @@ def test_celik_fixed_point_iteration_itself_settles_on_the_order():
     # far-apart ratios: the iteration need not contract; the bisection fallback still finds p
     R = gci._ratio_of_differences(2.0, 1.1, 3.0)
     assert gci.observed_order(1.1, 3.0, 1.0, R) == pytest.approx(2.0, abs=1e-10)
+
+
+class _Run:
+    def __init__(self, h):
+        self.resolution_m = h
+
+
+@pytest.mark.parametrize("p", [2.0, 1.0])
+def test_a_curve_band_from_three_levels_recovers_the_order(p):
+    # y_h(t) = sin(t) + C h^p (1 + t): every point monotone, of order p, on levels 2, 3, 4 mm with their
+    # own time points; the band is Fs = 1.25 times |y_2mm - y_3mm| / (r21^p - 1), the finest run's error
+    C = 2.0e4 if p == 2 else 50.0
+    runs = [_Run(h) for h in H[:3]]
+    times = {h: np.linspace(0.0, 1.0, 201 + 40 * k) for k, h in enumerate(H[:3])}
+    curve = lambda h, t: np.sin(t) + C * h ** p * (1.0 + t)
+    t, y, band, how = u.curve_band(runs, lambda m: (times[m.resolution_m], curve(m.resolution_m, times[m.resolution_m])), 1.0)
+    assert np.array_equal(t, times[H[0]]) and np.array_equal(y, curve(H[0], t))
+    assert f"median pointwise order {p:.2f}" in how
+    y_3mm = np.interp(t, times[H[1]], curve(H[1], times[H[1]]))
+    assert band == pytest.approx(1.25 * np.abs(y - y_3mm) / (1.5 ** p - 1), rel=1e-3)
+    assert band == pytest.approx(1.25 * C * H[0] ** p * (1.0 + t), rel=2e-3)
 
 
 def test_levels_in_any_order_and_missing_values_left_out():
