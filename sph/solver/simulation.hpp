@@ -260,7 +260,7 @@ private:
         }
         const auto timed = times_.time(Phase::sources);
         if (lists_) listed_.copy_ghost_velocities(ghosts_);  // what a body force reads over lists
-        copy_source_fields(fluid_);
+        sources_.copy_velocities(fluid_, ghosts_);
         fresh_ = true;
     }
 
@@ -349,12 +349,6 @@ private:
     void gather_sources(const FluidParticles<Dim>& f) {
         const auto timed = times_.time(Phase::sources);
         sources_.gather(grid_, f, ghosts_, dummies_);
-        dummy_pressure();
-    }
-
-    // The source block's fields from f, in the order the last gather_sources() found.
-    void copy_source_fields(const FluidParticles<Dim>& f) {
-        sources_.copy_fields(f, ghosts_, dummies_);
         dummy_pressure();
     }
 

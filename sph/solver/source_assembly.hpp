@@ -69,6 +69,22 @@ public:
         }
     }
 
+    // The velocities again, the fluid and its ghosts having only been kicked since gather(): positions,
+    // densities and pressures stand, and so do the dummies' extrapolated fields (no a_w: fixed walls).
+    // Nothing while the block is stale.
+    void copy_velocities(const FluidParticles<Dim>& f, const Ghosts<Dim>& g) {
+        if (stale_) return;
+        const Index nf = f.size(), ng = g.size();
+        const auto& order = cells_.order();
+        const Index n = static_cast<Index>(order.size());
+#pragma omp parallel for schedule(static)
+        for (Index k = 0; k < n; ++k) {
+            const Index s = order[k];
+            if (s < nf) block_.v[k] = f.v[s];
+            else if (s < nf + ng) block_.v[k] = g.v[s - nf];
+        }
+    }
+
     // Each dummy's pressure from the fluid sources around it (boundaries/wall_pressure_adami.hpp), its
     // density from the equation of state and its mass from its volume V_w [m^Dim].
     template <class Kernel>
