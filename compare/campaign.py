@@ -43,6 +43,12 @@ PRESETS = {
     "full": {"sph": {BASELINE: (0.008, 0.006, 0.004, 0.002), "modern": (0.006, 0.004, 0.003, 0.002)},
              "vof_levels": (1, 2, 4)},
     "modern_convergence": {"sph": {"modern": (0.006, 0.004, 0.003, 0.002)}, "vof_levels": (1, 2)},
+    # Resolution bought with speed: the modern preset down to 1 mm, its pairs evaluated once over Verlet
+    # lists (the same pairs and terms as the scene's default, summed in another order: round-off, and
+    # faster: bench/README.md), against VOF up to level 4. About 1.5 h on 2 cores (1 mm ~35 min, level 4 ~30 min).
+    "modern_fine": {"sph": {"modern": (0.003, 0.002, 0.0015, 0.001)},
+                    "sph_set": ("neighbours.pair_evaluation=once", "neighbours.search=verlet_lists"),
+                    "vof_levels": (1, 2, 4)},
 }
 
 
@@ -89,6 +95,8 @@ def jobs(preset, scene, out, vof_parallel=1, scenes=None, surge=None, cases=None
             name = f"{prefix}_dx{dx * 1e3:g}mm"
             cmd = [str(surge), "run", str(path), "--output", str(out_runs / name),
                    "--set", f"particle_spacing={dx:g}"]
+            for key_value in p.get("sph_set", ()):  # scene keys the preset sets for every SPH run
+                cmd += ["--set", key_value]
             if dx != min(spacings):
                 cmd.append("--no-particles")  # only the finest run of a variant feeds the snapshots
             result.append(Job(name, cmd, "sph", out_runs / name, [path], spacing_m=dx))

@@ -85,7 +85,9 @@ def test_campaign_presets_list_their_jobs(tmp_path):
               "full": ["sph_dx8mm", "sph_dx6mm", "sph_dx4mm", "sph_dx2mm", "sph_modern_dx6mm", "sph_modern_dx4mm",
                        "sph_modern_dx3mm", "sph_modern_dx2mm", "vof_L1", "vof_L2", "vof_L4"],
               "modern_convergence": ["sph_modern_dx6mm", "sph_modern_dx4mm", "sph_modern_dx3mm", "sph_modern_dx2mm",
-                                     "vof_L1", "vof_L2"]}
+                                     "vof_L1", "vof_L2"],
+              "modern_fine": ["sph_modern_dx3mm", "sph_modern_dx2mm", "sph_modern_dx1.5mm", "sph_modern_dx1mm",
+                              "vof_L1", "vof_L2", "vof_L4"]}
     for preset, names in expect.items():
         todo = campaign.jobs(preset, "dam_break_obstacle_2d", tmp_path / "c", vof_parallel=2, scenes=scenes)
         assert [j.name for j in todo] == names
@@ -94,17 +96,22 @@ def test_campaign_presets_list_their_jobs(tmp_path):
             if j.name.startswith("sph"):
                 toml = "dam_break_obstacle_2d_modern.toml" if "modern" in j.name else "dam_break_obstacle_2d.toml"
                 assert str(scenes / toml) in cmd and str(tmp_path / "c" / "runs" / j.name) in cmd
-                finest = j.name in ("sph_dx4mm", "sph_modern_dx4mm") if preset == "demo" else j.name.endswith("dx2mm")
-                assert ("--no-particles" in cmd) != finest   # the finest run of each variant writes particles
+                finest = {"demo": ("sph_dx4mm", "sph_modern_dx4mm"), "modern_fine": ("sph_modern_dx1mm",)}.get(
+                    preset, ("sph_dx2mm", "sph_modern_dx2mm"))
+                assert ("--no-particles" in cmd) != (j.name in finest)   # the finest run of each variant writes particles
+                # only modern_fine sets the fast pair evaluation, and on every one of its SPH runs
+                fast = "--set neighbours.pair_evaluation=once --set neighbours.search=verlet_lists"
+                assert (fast in cmd) == (preset == "modern_fine")
             else:
                 assert f"--level {j.name[-1]}" in cmd and ("--parallel 2" in cmd) == (j.name == "vof_L4")
-    assert "particle_spacing=0.003" in " ".join(todo[2].command)
+    third = campaign.jobs("modern_convergence", "dam_break_obstacle_2d", tmp_path / "c", scenes=scenes)[2]
+    assert "particle_spacing=0.003" in " ".join(third.command)
 
 
 def test_campaign_refuses_a_missing_modern_scene(tmp_path, monkeypatch):
     import campaign
     scenes = fake_scenes(tmp_path, "wall_impact_2d", variants=())
-    for preset in ("demo", "full", "modern_convergence"):
+    for preset in ("demo", "full", "modern_convergence", "modern_fine"):
         with pytest.raises(FileNotFoundError, match="wall_impact_2d_modern.toml"):
             campaign.jobs(preset, "wall_impact_2d", tmp_path / "c", scenes=scenes)
     monkeypatch.setattr(campaign, "SCENES", scenes)
