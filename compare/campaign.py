@@ -45,7 +45,7 @@ PRESETS = {
     "modern_convergence": {"sph": {"modern": (0.006, 0.004, 0.003, 0.002)}, "vof_levels": (1, 2)},
     # Resolution bought with speed: the modern preset down to 1 mm, its pairs evaluated once over Verlet
     # lists (the same pairs and terms as the scene's default, summed in another order: round-off, and
-    # faster: bench/README.md), against VOF up to level 4. About 1.5 h on 2 cores (1 mm ~35 min, level 4 ~30 min).
+    # faster: bench/README.md), against VOF up to level 4. About 1.5 h on 2 cores (1 mm 42 min beside level 4; level 4 alone 28 min).
     "modern_fine": {"sph": {"modern": (0.003, 0.002, 0.0015, 0.001)},
                     "sph_set": ("neighbours.pair_evaluation=once", "neighbours.search=verlet_lists"),
                     "vof_levels": (1, 2, 4)},
