@@ -40,35 +40,6 @@ public:
         copy_fields(f, g, d);
     }
 
-    // The fields again, in the order gather() found: the particles have not moved since. Nothing while
-    // the block is stale: the next gather() takes the fields with the positions.
-    void copy_fields(const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d) {
-        if (stale_) return;
-        const Index nf = f.size(), ng = g.size();
-        const Index n = nf + ng + static_cast<Index>(d.x.size());
-        block_.resize(n);
-        const auto& order = cells_.order();
-#pragma omp parallel for schedule(static)
-        for (Index k = 0; k < n; ++k) {
-            const Index s = order[k];
-            if (s >= nf + ng) {
-                block_.x[k] = all_x_[s];
-                block_.v[k] = Vec<Dim>::Zero();
-                block_.body[k] = d.body[s - nf - ng];
-                continue;  // rho, p, m: extrapolate_wall_pressure()
-            }
-            const bool ghost = s >= nf;
-            const Index i = ghost ? g.source[s - nf] : s;
-            block_.x[k] = all_x_[s];
-            block_.v[k] = ghost ? g.v[s - nf] : f.v[i];
-            block_.rho[k] = f.rho[i];
-            block_.p[k] = f.p[i];
-            block_.m[k] = f.m[i];
-            block_.p_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
-            block_.body[k] = ghost ? g.body[s - nf] : -1;
-        }
-    }
-
     // The velocities again, the fluid and its ghosts having only been kicked since gather(): positions,
     // densities and pressures stand, and so do the dummies' extrapolated fields (no a_w: fixed walls).
     // Nothing while the block is stale.
@@ -115,6 +86,33 @@ public:
     Index dummy_slot(Index w) const { return dummy_slot_[w]; }  // the block's slot of dummy w
 
 private:
+    // gather()'s fields, in the cell order it found.
+    void copy_fields(const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d) {
+        const Index nf = f.size(), ng = g.size();
+        const Index n = nf + ng + static_cast<Index>(d.x.size());
+        block_.resize(n);
+        const auto& order = cells_.order();
+#pragma omp parallel for schedule(static)
+        for (Index k = 0; k < n; ++k) {
+            const Index s = order[k];
+            if (s >= nf + ng) {
+                block_.x[k] = all_x_[s];
+                block_.v[k] = Vec<Dim>::Zero();
+                block_.body[k] = d.body[s - nf - ng];
+                continue;  // rho, p, m: extrapolate_wall_pressure()
+            }
+            const bool ghost = s >= nf;
+            const Index i = ghost ? g.source[s - nf] : s;
+            block_.x[k] = all_x_[s];
+            block_.v[k] = ghost ? g.v[s - nf] : f.v[i];
+            block_.rho[k] = f.rho[i];
+            block_.p[k] = f.p[i];
+            block_.m[k] = f.m[i];
+            block_.p_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
+            block_.body[k] = ghost ? g.body[s - nf] : -1;
+        }
+    }
+
     const SourceAssembly& fresh() const {
         if (stale_) throw std::logic_error("the combined source block lags the state: gather it first (Simulation::ensure_sources)");
         return *this;
