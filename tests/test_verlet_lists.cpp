@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <regex>
 
@@ -26,6 +27,7 @@
 #include "support/run_difference.hpp"
 #include "support/run_files.hpp"
 #include "support/sorted_cloud.hpp"
+#include "support/vtp.hpp"
 
 namespace surge {
 namespace {
@@ -328,6 +330,48 @@ TEST_P(VerletListRuns, RepeatExactlyOnTheSameThreadCount) {
     EXPECT_TRUE(test::measurements(a) == test::measurements(b));
     ASSERT_FALSE(test::final_particles(a).empty());
     EXPECT_TRUE(test::final_particles(a) == test::final_particles(b)) << "the final states differ";
+}
+
+// Over the lists the Adami dummies' pressure comes from the fluid's own arrays, and sensors on the face
+// read them and the block of dummies in turn: still water, where every sensor is wet from the start,
+// reads the same as through the combined block to round-off, and the dummies' fields written with
+// the final particles agree.
+TEST(VerletLists, OnFaceSensorsReadTheDummiesAsTheCombinedBlockDoes) {
+    const char* scene = "tests/scenes/still_water_adami_2d.toml";
+    const std::vector<std::string> o{"end_time=0.05", "output_interval=0.05", "measurements.sampling_interval=0.001",
+                                     "density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01"};
+    const auto ref = run("lists_adami_ref", scene, o, 2);
+    auto listed = o;
+    listed.push_back("neighbours.search=verlet_lists");
+    listed.push_back("neighbours.pair_evaluation=once");
+    const auto lists = run("lists_adami", scene, listed, 2);
+    const auto p = test::read_csv(lists / "measurements" / "pressure.csv");
+    for (const char* sensor : {"P_wall [Pa]", "P_floor [Pa]"})
+        for (double v : p.column(sensor)) ASSERT_GT(v, 500.0) << sensor << ": dry, so the sensor tests nothing";
+    EXPECT_TRUE(test::final_particles(lists) != test::final_particles(ref)) << "the search did not switch";
+    EXPECT_LT(test::worst_relative_difference(lists, ref), 1e-9);
+    // The final pressures by particle id (the lists keep the fluid in their build's order): the dummies'
+    // come from the lists' block, the combined block's in the reference.
+    auto pressure_by_id = [](const std::filesystem::path& run) {
+        const auto poly = test::read_vtp(run / "particles" / "particles_000001.vtp");
+        vtkPointData* pd = poly->GetPointData();
+        std::map<long, std::pair<double, int>> p;
+        for (vtkIdType k = 0; k < poly->GetNumberOfPoints(); ++k)
+            p[static_cast<long>(pd->GetArray("id")->GetTuple1(k))] = {pd->GetArray("pressure")->GetTuple1(k),
+                                                                     static_cast<int>(pd->GetArray("kind")->GetTuple1(k))};
+        return p;
+    };
+    const auto a = pressure_by_id(lists), b = pressure_by_id(ref);
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    long dummies_wet = 0;
+    for (const auto& [id, pk] : b) {
+        ASSERT_TRUE(a.count(id)) << "particle " << id;
+        worst = std::max(worst, std::abs(a.at(id).first - pk.first));
+        dummies_wet += pk.second == 2 && pk.first > 500.0;
+    }
+    EXPECT_GT(dummies_wet, 50) << "too few dummies carry a pressure to test them";
+    EXPECT_LT(worst, 1e-6) << "Pa: the particles' and dummies' final pressures";
 }
 
 INSTANTIATE_TEST_SUITE_P(

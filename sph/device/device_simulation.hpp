@@ -89,6 +89,7 @@ public:
     const SourceBlock<Dim>& sources() const { return synced().sources(); }
     const CellList<Dim>& source_cells() const { return synced().source_cells(); }
     Index ghost_count() const { return synced().ghost_count(); }
+    const SourceBlock<Dim>& dummy_block() const { return synced().dummy_block(); }
     Index dummy_slot(Index w) const { return synced().dummy_slot(w); }
 
 private:

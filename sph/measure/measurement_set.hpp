@@ -105,10 +105,7 @@ public:
         next_ += interval_;
         if (next_ <= sim.time()) next_ = sim.time() + interval_;
         if constexpr (requires { sim.sample(plan_, values_); }) sim.sample(plan_, values_);
-        else {
-            if (plan_.reads_sources()) sim.ensure_sources();
-            sample_values(sim, plan_, gauge_reader_, values_);
-        }
+        else sample_values(sim, plan_, gauge_reader_, values_);
         const double t = sim.time();
         std::size_t k = 0, v = 0;
         auto write = [&](std::size_t count) {

@@ -20,6 +20,15 @@
 
 namespace surge {
 
+// What an on-face sensor reads, in parts, each with its cell list: the combined source block; or, over
+// Verlet lists, the fluid view and the block of ghosts and dummies (solver/listed_sources.hpp).
+template <int Dim>
+struct FaceSources {
+    SourceView<Dim> src[2];
+    CellRanges<Dim> cells[2];
+    int parts = 1;
+};
+
 template <int Dim>
 struct PressureSensor {
     Vec<Dim> x_s;           // x_w + d n [m]
@@ -40,21 +49,44 @@ struct PressureSensor {
         return s.wet() ? s.pressure + hydrostatic : 0.0;
     }
 
-    // On the face, from a source block of fluid (body < 0) and dummies (no ghosts in such a run).
+    // The sums an on-face reading takes: over the fluid (body < 0) and over fluid, dummies and ghosts.
+    struct FaceSums {
+        double S_fluid = 0, S = 0, sum_p = 0;
+    };
+
+    // Adds the sources of src within reach (their cell list: cells) to s.
     template <class Kernel>
-    SURGE_HD double read_on_face(const Kernel& kernel, const SourceView<Dim>& src, const CellRanges<Dim>& cells) const {
+    SURGE_HD void add_on_face(const Kernel& kernel, const SourceView<Dim>& src, const CellRanges<Dim>& cells, FaceSums& s) const {
         using std::sqrt;
         const double reach2 = kernel.support_radius() * kernel.support_radius();
-        double S_fluid = 0, S = 0, sum_p = 0;
         cells.for_each_candidate(x_s, [&](Index j) {
             const double r2 = (x_s - src.x[j]).squaredNorm();
             if (r2 >= reach2) return;
             const double VW = src.m[j] / src.rho[j] * kernel.W(sqrt(r2));
-            if (src.body[j] < 0) S_fluid += VW;
-            S += VW;
-            sum_p += VW * src.p[j];
+            if (src.body[j] < 0) s.S_fluid += VW;
+            s.S += VW;
+            s.sum_p += VW * src.p[j];
         });
-        return S_fluid >= 0.5 * wet_threshold && S > 0 ? sum_p / S : 0.0;
+    }
+
+    SURGE_HD double face_reading(const FaceSums& s) const {
+        return s.S_fluid >= 0.5 * wet_threshold && s.S > 0 ? s.sum_p / s.S : 0.0;
+    }
+
+    // On the face, from a source block of fluid and dummies (no ghosts in such a run).
+    template <class Kernel>
+    SURGE_HD double read_on_face(const Kernel& kernel, const SourceView<Dim>& src, const CellRanges<Dim>& cells) const {
+        FaceSums s;
+        add_on_face(kernel, src, cells, s);
+        return face_reading(s);
+    }
+
+    // The same from the views a search keeps the sources in, one after the other.
+    template <class Kernel>
+    double read_on_face(const Kernel& kernel, const FaceSources<Dim>& in) const {
+        FaceSums s;
+        for (int k = 0; k < in.parts; ++k) add_on_face(kernel, in.src[k], in.cells[k], s);
+        return face_reading(s);
     }
 };
 

@@ -26,15 +26,9 @@ struct SamplePlan {
     std::vector<WaterGauge<Dim>> gauges;
     std::vector<VelocityProbe<Dim>> velocity;
 
-    // Whether sampling reads the combined source block (sensors on the face) and not only the fluid and
-    // the ghosts.
-    bool reads_sources() const {
-        return std::any_of(pressure.begin(), pressure.end(), [](const auto& p) { return p.on_face; });
-    }
 };
 
-// The plan's values from a refreshed host simulation (its sources, when the plan reads them, and ghosts of
-// the current state); `gauges` is the plan's gauges as a GaugeReader.
+// The plan's values from a refreshed host simulation (its sources and ghosts of the current state); `gauges` is the plan's gauges as a GaugeReader.
 template <class Sim, int Dim = Sim::Dim>
 void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, GaugeReader<Dim>& gauges, std::vector<double>& out) {
     const auto& kernel = sim.physics().kernel;
@@ -42,7 +36,7 @@ void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, GaugeReader<Dim>
     out.clear();
     if (plan.front) out.push_back(surge_front(f, *plan.front));
     for (const auto& p : plan.pressure)
-        out.push_back(p.on_face ? p.read_on_face(kernel, view_of(sim.sources()), sim.source_cells().ranges()) : p.read(kernel, f));
+        out.push_back(p.on_face ? p.read_on_face(kernel, sim.face_sources()) : p.read(kernel, f));
     for (const auto& b : plan.forces) {
         const Vec<Dim> F = b.read(sim);
         for (int a = 0; a < Dim; ++a) out.push_back(F[a]);

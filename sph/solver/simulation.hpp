@@ -37,14 +37,17 @@
 #include <omp.h>
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
 #include "boundaries/wall_pressure_adami.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
+#include "measure/pressure_sensor.hpp"
 #include "neighbours/neighbour_search.hpp"
 #include "solver/density_reinitialisation.hpp"
+#include "solver/dummy_extrapolation.hpp"
 #include "solver/escape_check.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/listed_sources.hpp"
@@ -164,10 +167,12 @@ public:
     const FluidParticles<Dim>& fluid() const { return fluid_; }
     const CellList<Dim>& fluid_cells() const { return fluid_cells_; }
     const WallParticles<Dim>& walls() const { return walls_; }
-    // Adami wall dummies (empty without) and the source-block slot of dummy w, where its pressure and
-    // density of the last source refresh are.
+    // Adami wall dummies (empty without), the block holding their pressure and density of the refreshed
+    // state (over Verlet lists the pass's own, unless a measurement gathered the combined one since), and
+    // dummy w's slot in it.
     const WallParticles<Dim>& dummies() const { return dummies_; }
-    Index dummy_slot(Index w) const { return sources_.dummy_slot(w); }
+    const SourceBlock<Dim>& dummy_block() const { return dummies_listed() ? listed_.block() : sources_.block(); }
+    Index dummy_slot(Index w) const { return dummies_listed() ? listed_.dummy_slot(w) : sources_.dummy_slot(w); }
     Real dummy_volume() const { return dummy_volume_; }  // V_w of each dummy [m^Dim]
     const CellGrid<Dim>& grid() const { return grid_; }
     const TimeStepBounds& last_bounds() const { return bounds_; }
@@ -187,8 +192,18 @@ public:
         if (lists_) return listed_.boundary_neighbourhood(walls_, wall_cells_);
         return neighbourhood_of(sources(), source_cells(), walls_, wall_cells_);
     }
-    // The combined block of the refreshed state, for the measurements that read it (on-face sensors, the
-    // neighbour count), gathered when the pass skipped it.
+    // What on-face sensors read of the refreshed state: the combined block; over Verlet lists the pass's
+    // fluid view and its block of ghosts and dummies, the same sources, unless the combined block was
+    // gathered since (as dummy_block()).
+    FaceSources<Dim> face_sources() const {
+        if (!dummies_listed()) return {{view_of(sources_.block())}, {sources_.cells().ranges()}, 1};
+        if (!fresh_ || listed_.fluid_view().x != fluid_.x.data())
+            throw std::logic_error("the listed sources lag the state: refresh() it first");
+        const Neighbourhood<Dim> b = listed_.boundary_neighbourhood(walls_, wall_cells_);
+        return {{listed_.fluid_view(), b.sources}, {fluid_cells_.ranges(), b.source_cells}, 2};
+    }
+    // The combined block of the refreshed state, for the measurements that read it (the neighbour
+    // count), gathered when the pass skipped it.
     void ensure_sources() { if (sources_.stale()) gather_sources(fluid_); }
     const CellList<Dim>& wall_cells() const { return wall_cells_; }
     PhaseTimes& phase_times() { return times_; }
@@ -308,14 +323,15 @@ private:
         } else {
             make_ghosts(f);
         }
-        // The dummies' pressure comes from the combined block; without dummies the pass does not read it,
-        // and measurements that do gather it for the state a step ends in (ensure_sources()).
-        if (!dummies_.x.empty()) gather_sources(f);
-        else if (&f == &fluid_) sources_.mark_stale();
+        // The pass does not read the combined block: the dummies' pressure comes from the fluid view, and
+        // on-face sensors read both views (face_sources()). A measurement that needs the combined block
+        // gathers it for the state a step ends in (ensure_sources()).
+        if (&f == &fluid_) sources_.mark_stale();
         {
             const auto timed = times_.time(Phase::sources);
-            const SourceBlock<Dim>* dummy_fields = dummies_.x.empty() ? nullptr : &sources_.block();
-            listed_.gather(grid_, f, ghosts_, dummies_, dummy_fields, [&](Index w) { return sources_.dummy_slot(w); });
+            listed_.view_fluid(f);
+            listed_dummy_pressure();
+            listed_.gather_boundary(grid_, f, ghosts_, dummies_, wall_fields_.data());
         }
         const auto timed = times_.time(Phase::pairs);
         rate_pass<What>(phys_, f, listed_.neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
@@ -337,6 +353,10 @@ private:
         lists_->build(f.x, fluid_cells_.ranges(), bodies_, listed_walls());
     }
 
+    // The dummies' fields (and the sources on-face sensors read) are the listed block's: the lists' pass
+    // gathered it and nothing the combined block since.
+    bool dummies_listed() const { return lists_ && sources_.stale(); }
+
     // The Type I wall particles for the lists' wall rows: within the reach of their force.
     ListedWalls<Dim> listed_walls() const { return {walls_.x.data(), wall_cells_.ranges(), phys_.wall_force.r0}; }
 
@@ -350,6 +370,17 @@ private:
         const auto timed = times_.time(Phase::sources);
         sources_.gather(grid_, f, ghosts_, dummies_);
         dummy_pressure();
+    }
+
+    // Over Verlet lists: the dummies' fields from the fluid view over the fluid's cell list (the lists'
+    // build's, whose cells of 2h + skin still hold every fluid particle within 2h of a dummy).
+    void listed_dummy_pressure() {
+        if (dummies_.x.empty()) return;
+        const auto timed = times_.time(Phase::wall_pressure);
+        wall_fields_.resize(dummies_.x.size());
+        extrapolate_dummies(phys_.kernel, phys_.eos, wall_pressure_, listed_.fluid_view(), fluid_cells_.ranges(),
+                            dummies_.x.data(), static_cast<Index>(dummies_.x.size()), dummy_volume_,
+                            [&](Index w, const DummyFields& u) { wall_fields_[w] = u; });
     }
 
     void dummy_pressure() {
@@ -381,6 +412,7 @@ private:
     Ghosts<Dim> ghosts_;
     std::vector<Ghosts<Dim>> ghost_parts_;  // per-chunk scratch of make_ghosts
     SourceAssembly<Dim> sources_;
+    std::vector<DummyFields> wall_fields_;  // over Verlet lists: the dummies' fields of the last pass
     std::vector<FluidRates<Dim>> rates_n_;
     std::vector<FluidRates<Dim>> rates_half_;
     std::optional<TwoStepHistory<Dim>> history_;  // two_step_verlet only: v, rho and dt of the step before

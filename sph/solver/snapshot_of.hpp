@@ -45,8 +45,8 @@ Snapshot snapshot_of(const Sim& sim) {
         s.position.push_back(pad(d.x[k]));
         s.velocity.push_back({0, 0, 0});
         const Index slot = sim.dummy_slot(static_cast<Index>(k));
-        s.density.push_back(sim.sources().rho[slot]);
-        s.pressure.push_back(sim.sources().p[slot]);
+        s.density.push_back(sim.dummy_block().rho[slot]);
+        s.pressure.push_back(sim.dummy_block().p[slot]);
         s.kind.push_back(static_cast<std::int32_t>(ParticleKind::wall));
         s.id.push_back(first_dummy_id + static_cast<std::int64_t>(k));
     }

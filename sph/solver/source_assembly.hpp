@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
-#include "boundaries/wall_pressure_adami.hpp"
 #include "eos/tait.hpp"
 #include "neighbours/cell_list.hpp"
+#include "solver/dummy_extrapolation.hpp"
 
 namespace surge {
 
@@ -61,19 +61,15 @@ public:
     template <class Kernel>
     void extrapolate_wall_pressure(const Kernel& kernel, const Tait& eos, const WallPressureAdami2012<Dim>& wall_pressure,
                                    const WallParticles<Dim>& d, Real V_w) {
-        const Index nd = static_cast<Index>(d.x.size());
-        const SourceView<Dim> src = view_of(block_);
-        const CellRanges<Dim> cells = cells_.ranges();
-#pragma omp parallel for schedule(static)
-        for (Index w = 0; w < nd; ++w) {
-            // Reads fluid slots only, writes dummy slots only: no race.
-            const DummyFields u = dummy_fields(eos, wall_pressure.pressure_at(kernel, src, cells, d.x[w]), V_w);
-            const Index k = dummy_slot_[w];
-            block_.p[k] = u.p;
-            block_.rho[k] = u.rho;
-            block_.m[k] = u.m;
-            block_.p_rho2[k] = u.p_rho2;
-        }
+        // Reads fluid slots only, writes dummy slots only: no race.
+        extrapolate_dummies(kernel, eos, wall_pressure, view_of(block_), cells_.ranges(), d.x.data(),
+                            static_cast<Index>(d.x.size()), V_w, [&](Index w, const DummyFields& u) {
+                                const Index k = dummy_slot_[w];
+                                block_.p[k] = u.p;
+                                block_.rho[k] = u.rho;
+                                block_.m[k] = u.m;
+                                block_.p_rho2[k] = u.p_rho2;
+                            });
     }
 
     // The state has moved on without a gather() (a pass over Verlet lists that does not read the block):
