@@ -229,6 +229,7 @@ def run_metrics(run, ref, lab_records, front_x_max=None, cutoff_hz=filters.CUTOF
         "label": run.label, "resolution": run.info.get("resolution_label"),
         "resolution_m": run.resolution_m, "particles": run.info.get("particles"),
         "cells": run.info.get("cells"), "wall_s": run.wall_s, "threads": run.info.get("threads"),
+        "status": run.status, "end_time_s": run.info.get("end_time_s"),
         "reference": ref.label if ref is not None else None,
         "front_rms_error_lab_m": front_lab["rms"] if front_lab else None,
         "front_lab_shift_s": front_lab["shift_s"] if front_lab else None,

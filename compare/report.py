@@ -48,7 +48,7 @@ DEFINITIONS = {
                        "per level: that run as the fine level of its next coarser one or two",
     "uncertainty_formal_order": "; ".join(f"{m}: {o:g} ({gci.FORMAL_ORDER_REASON[m]})"
                                           for m, o in gci.FORMAL_ORDER.items()),
-    "time_to_accuracy": f"per scene: the cheapest SPH run (least wall_s) whose front_rms_error_lab_m is no worse than "
+    "time_to_accuracy": f"per scene, among the SPH runs that completed (status): the cheapest (least wall_s) whose front_rms_error_lab_m is no worse than "
                         f"VOF level {tta.VOF_LEVEL}'s, and the cheapest whose filtered "
                         f"{', '.join(tta.PRESSURE_SENSORS)} peaks are each within {tta.PRESSURE_TOLERANCE:.0%} of the "
                         "reference (|filtered_peak_rel_error_vof|); speedup = VOF wall_s / SPH wall_s, speedup_core_s "
@@ -151,7 +151,9 @@ def _scene(scene, runs, out_dir, result, filter_hz):
            "| front RMS vs ref, whole run [mm] | before obstacle [mm] |", "|---|---|---|---|---|---|---|---|---|"]
     for e in entries:
         size = e["particles"] if e["particles"] is not None else e["cells"]
-        md.append(f"| {e['label']} | {size} | {ru.fmt(e['wall_s'])} | {e['threads'] or '–'} "
+        stopped = "" if e.get("status", "completed") == "completed" else \
+            f" (**{e['status']}** at t = {ru.fmt(e.get('end_time_s'), 1, 3)} s)"
+        md.append(f"| {e['label']}{stopped} | {size} | {ru.fmt(e['wall_s'])} | {e['threads'] or '–'} "
                   f"| {ru.fmt(e['front_rms_error_lab_m'], 1e3, 2)} "
                   f"| {ru.u_cell(level_u(e['label'], uncertainty.FRONT_LAB), 1e3, 2, long=True)} "
                   f"| {ru.fmt(e['front_lab_shift_s'], 1e3, 1, True)} ({ru.fmt(e['front_lab_shift_T'], 1, 3, True)}) "
@@ -159,6 +161,10 @@ def _scene(scene, runs, out_dir, result, filter_hz):
     md += ["", "GCI: the numerical uncertainty of that run's value (grid-convergence index, see "
                "\"Numerical uncertainty\" below): p = the observed order; \"2 levels\": Roache's Fs = 3 with the "
                "formal order; oscillatory / divergent series get no number; the coarsest run of a series has none."]
+    if any(e.get("status", "completed") != "completed" for e in entries):
+        md += ["", "**A run marked unstable or interrupted stopped before its end time** (run.json's status): its "
+                   "values cover the time up to the stop, its wall time is not a whole run's, and time to accuracy "
+                   "leaves it out."]
     tta_rows = tta.time_to_accuracy(entries, {r.label: r.info.get("level") for r in runs if r.method == "vof"})
     result["time_to_accuracy"][scene] = _clean(tta_rows)
     if tta_rows:

@@ -102,6 +102,11 @@ class Run:
     def wall_s(self):
         return self.info.get("wall_s")
 
+    @property
+    def status(self):
+        """run.json's "status" ("completed", "unstable", "interrupted", ...); a VOF run writes none when done."""
+        return self.info.get("status", "completed")
+
     def particle_files(self):
         """SPH snapshots: sorted OUTPUT/particles/particles_NNNNNN.vtp (empty list if none)."""
         return sorted((self.path / "particles").glob("particles_*.vtp"))

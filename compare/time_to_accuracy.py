@@ -67,7 +67,8 @@ def time_to_accuracy(entries, levels, level=VOF_LEVEL, tolerance=PRESSURE_TOLERA
 
     Empty if the scene has no VOF run at `level` or no SPH run."""
     vof = _yardstick(entries, levels, level)
-    sph = [e for e in entries if e["method"] == "sph"]
+    # A run that stopped early measured only part of the scene, and its wall time is not a whole run's.
+    sph = [e for e in entries if e["method"] == "sph" and e.get("status", "completed") == "completed"]
     if vof is None or not sph:
         return []
     rows = []

@@ -152,6 +152,22 @@ def test_a_modern_variant_joins_its_scene(tmp_path):
     assert "| SPH modern dx = 4 mm | P1 |" in (tmp_path / "o" / "report.md").read_text()
 
 
+def test_a_run_that_stopped_early_is_marked_and_kept_out_of_time_to_accuracy(tmp_path):
+    import report
+    stopped = tmp_path / "sph_stopped"
+    shutil.copytree(DATA / "sph_sample", stopped)
+    info = json.loads((stopped / "run.json").read_text())
+    info.update(status="unstable", end_time_s=0.867)
+    (stopped / "run.json").write_text(json.dumps(info))
+    m = report.build([stopped, DATA / "vof_sample"], tmp_path / "o")
+    assert m["runs"][0]["status"] == "unstable" and m["runs"][1]["status"] == "completed"
+    md = (tmp_path / "o" / "report.md").read_text()
+    assert "| SPH dx = 4 mm (**unstable** at t = 0.867 s) |" in md
+    assert "stopped before its end time" in md
+    m = report.build([DATA / "sph_sample", DATA / "vof_sample"], tmp_path / "o2")
+    assert "stopped before its end time" not in (tmp_path / "o2" / "report.md").read_text()
+
+
 def test_runs_with_the_same_label_are_told_apart(tmp_path):
     from results_reader import read_run
     from report import distinct_labels

@@ -62,3 +62,13 @@ def test_a_run_without_a_number_is_not_a_candidate():
 
 def test_without_the_vof_level_there_are_no_rows():
     assert tta.time_to_accuracy([vof("VOF level 1", 10.0, 0.001), sph("a", 1.0, 0.0)], LEVELS) == []
+
+
+def test_a_run_that_stopped_early_is_not_a_candidate():
+    stopped = sph("stopped", 1.0, 0.0001, (0.0, 0.0, 0.0))
+    stopped["status"] = "unstable"
+    done = sph("done", 50.0, 0.001, (0.1, 0.1, 0.1))
+    done["status"] = "completed"
+    r = rows_of([vof("VOF level 2", 100.0, 0.002), stopped, done])
+    assert r["front"]["sph_run"] == "done" and r["pressure"]["sph_run"] == "done"
+    assert r["front"]["best_sph_run"] == "done"  # nor the best: its errors cover part of the run
