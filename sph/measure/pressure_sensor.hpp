@@ -20,15 +20,6 @@
 
 namespace surge {
 
-// What an on-face sensor reads, in parts, each with its cell list: the combined source block; or, over
-// Verlet lists, the fluid view and the block of ghosts and dummies (solver/listed_sources.hpp).
-template <int Dim>
-struct FaceSources {
-    SourceView<Dim> src[2];
-    CellRanges<Dim> cells[2];
-    int parts = 1;
-};
-
 template <int Dim>
 struct PressureSensor {
     Vec<Dim> x_s;           // x_w + d n [m]

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
-#include "boundaries/wall_pressure_adami.hpp"
 #include "neighbours/cell_list.hpp"
+#include "solver/dummy_extrapolation.hpp"
 #include "solver/neighbourhood.hpp"
 #include "solver/verlet_lists.hpp"
 
@@ -28,22 +28,15 @@ namespace surge {
 template <int Dim>
 class ListedSources {
 public:
-    // The fluid view of state f: its own arrays, with p / rho^2 beside them. It points into f, which must
-    // outlive the pass; the dummies' pressure is extrapolated from it before gather_boundary().
-    void view_fluid(const FluidParticles<Dim>& f) {
-        const Index nf = f.size();
+    // Fluid f, ghosts g and dummies d. The fluid view points into f, which must outlive the pass; the
+    // dummies' density, pressure and mass are extrapolate_wall_pressure()'s.
+    void gather(const CellGrid<Dim>& grid, const FluidParticles<Dim>& f, const Ghosts<Dim>& g, const WallParticles<Dim>& d) {
+        const Index nf = f.size(), ng = g.size(), nd = static_cast<Index>(d.x.size());
         fluid_p_rho2_.resize(nf);
         if (static_cast<Index>(fluid_body_.size()) != nf) fluid_body_.assign(nf, -1);
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < nf; ++i) fluid_p_rho2_[i] = f.p[i] / (f.rho[i] * f.rho[i]);
         fluid_ = {f.x.data(), f.v.data(), f.rho.data(), f.p.data(), f.m.data(), fluid_p_rho2_.data(), fluid_body_.data()};
-    }
-
-    // Ghosts g (of fluid f) and dummies d in the cell order of their own list; dummy w's density,
-    // pressure and mass from wall[w] (null without dummies).
-    void gather_boundary(const CellGrid<Dim>& grid, const FluidParticles<Dim>& f, const Ghosts<Dim>& g,
-                         const WallParticles<Dim>& d, const DummyFields* wall) {
-        const Index ng = g.size(), nd = static_cast<Index>(d.x.size());
         boundary_x_.resize(ng + nd);
         std::copy(g.x.begin(), g.x.end(), boundary_x_.begin());
         std::copy(d.x.begin(), d.x.end(), boundary_x_.begin() + ng);
@@ -64,16 +57,26 @@ public:
                 block_.p_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
                 block_.body[k] = g.body[s];
             } else {
-                const Index w = s - ng;
-                dummy_slot_[w] = k;
+                dummy_slot_[s - ng] = k;
                 block_.v[k] = Vec<Dim>::Zero();
-                block_.rho[k] = wall[w].rho;
-                block_.p[k] = wall[w].p;
-                block_.m[k] = wall[w].m;
-                block_.p_rho2[k] = wall[w].p_rho2;
-                block_.body[k] = d.body[w];
+                block_.body[k] = d.body[s - ng];
             }
         }
+    }
+
+    // Each dummy's fields from the fluid view over the fluid's cell list `fluid_cells` (the lists'
+    // build's: its cells of 2h + skin still hold every fluid particle within 2h of a dummy), V_w [m^Dim].
+    template <class Kernel>
+    void extrapolate_wall_pressure(const Kernel& kernel, const Tait& eos, const WallPressureAdami2012<Dim>& wall_pressure,
+                                   const CellRanges<Dim>& fluid_cells, const WallParticles<Dim>& d, Real V_w) {
+        extrapolate_dummies(kernel, eos, wall_pressure, fluid_, fluid_cells, d.x.data(), static_cast<Index>(d.x.size()), V_w,
+                            [&](Index w, const DummyFields& u) {
+                                const Index k = dummy_slot_[w];
+                                block_.p[k] = u.p;
+                                block_.rho[k] = u.rho;
+                                block_.m[k] = u.m;
+                                block_.p_rho2[k] = u.p_rho2;
+                            });
     }
 
     // The ghosts' velocities again, the ghosts not having moved since gather() (kick-drift-kick's last kick).
@@ -88,6 +91,12 @@ public:
     const SourceView<Dim>& fluid_view() const { return fluid_; }
     const SourceBlock<Dim>& block() const { return block_; }  // ghosts and dummies
     Index dummy_slot(Index w) const { return dummy_slot_[w]; }  // the block's slot of dummy w
+
+    // What an on-face sensor reads (measure/pressure_sensor.hpp): the fluid view over `fluid_cells`,
+    // then the ghosts and dummies.
+    FaceSources<Dim> face_sources(const CellRanges<Dim>& fluid_cells) const {
+        return {{fluid_, view_of(block_)}, {fluid_cells, boundary_cells_.ranges()}, 2};
+    }
 
     // The ghosts and dummies with their cell list, as a body force reads them (measure/body_force.hpp):
     // within each cell in the order of the combined block, which sorts them behind the fluid as stably.

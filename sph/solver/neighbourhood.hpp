@@ -30,6 +30,16 @@ SourceView<Dim> view_of(const SourceBlock<Dim>& s) {
     return {s.x.data(), s.v.data(), s.rho.data(), s.p.data(), s.m.data(), s.p_rho2.data(), s.body.data()};
 }
 
+// What an on-face sensor reads (measure/pressure_sensor.hpp), in parts, each with its cell list: the
+// combined source block; or, over Verlet lists, the fluid view and the block of ghosts and dummies
+// (solver/listed_sources.hpp).
+template <int Dim>
+struct FaceSources {
+    SourceView<Dim> src[2];
+    CellRanges<Dim> cells[2];
+    int parts = 1;
+};
+
 template <int Dim>
 struct Neighbourhood {
     SourceView<Dim> sources;

@@ -44,10 +44,8 @@
 #include "boundaries/wall_pressure_adami.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
-#include "measure/pressure_sensor.hpp"
 #include "neighbours/neighbour_search.hpp"
 #include "solver/density_reinitialisation.hpp"
-#include "solver/dummy_extrapolation.hpp"
 #include "solver/escape_check.hpp"
 #include "solver/initial_state.hpp"
 #include "solver/listed_sources.hpp"
@@ -199,8 +197,7 @@ public:
         if (!dummies_listed()) return {{view_of(sources_.block())}, {sources_.cells().ranges()}, 1};
         if (!fresh_ || listed_.fluid_view().x != fluid_.x.data())
             throw std::logic_error("the listed sources lag the state: refresh() it first");
-        const Neighbourhood<Dim> b = listed_.boundary_neighbourhood(walls_, wall_cells_);
-        return {{listed_.fluid_view(), b.sources}, {fluid_cells_.ranges(), b.source_cells}, 2};
+        return listed_.face_sources(fluid_cells_.ranges());
     }
     // The combined block of the refreshed state, for the measurements that read it (the neighbour
     // count), gathered when the pass skipped it.
@@ -329,9 +326,11 @@ private:
         if (&f == &fluid_) sources_.mark_stale();
         {
             const auto timed = times_.time(Phase::sources);
-            listed_.view_fluid(f);
-            listed_dummy_pressure();
-            listed_.gather_boundary(grid_, f, ghosts_, dummies_, wall_fields_.data());
+            listed_.gather(grid_, f, ghosts_, dummies_);
+            if (!dummies_.x.empty()) {
+                const auto timed_wall = times_.time(Phase::wall_pressure);
+                listed_.extrapolate_wall_pressure(phys_.kernel, phys_.eos, wall_pressure_, fluid_cells_.ranges(), dummies_, dummy_volume_);
+            }
         }
         const auto timed = times_.time(Phase::pairs);
         rate_pass<What>(phys_, f, listed_.neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
@@ -372,17 +371,6 @@ private:
         dummy_pressure();
     }
 
-    // Over Verlet lists: the dummies' fields from the fluid view over the fluid's cell list (the lists'
-    // build's, whose cells of 2h + skin still hold every fluid particle within 2h of a dummy).
-    void listed_dummy_pressure() {
-        if (dummies_.x.empty()) return;
-        const auto timed = times_.time(Phase::wall_pressure);
-        wall_fields_.resize(dummies_.x.size());
-        extrapolate_dummies(phys_.kernel, phys_.eos, wall_pressure_, listed_.fluid_view(), fluid_cells_.ranges(),
-                            dummies_.x.data(), static_cast<Index>(dummies_.x.size()), dummy_volume_,
-                            [&](Index w, const DummyFields& u) { wall_fields_[w] = u; });
-    }
-
     void dummy_pressure() {
         if (dummies_.x.empty()) return;
         const auto timed = times_.time(Phase::wall_pressure);
@@ -412,7 +400,6 @@ private:
     Ghosts<Dim> ghosts_;
     std::vector<Ghosts<Dim>> ghost_parts_;  // per-chunk scratch of make_ghosts
     SourceAssembly<Dim> sources_;
-    std::vector<DummyFields> wall_fields_;  // over Verlet lists: the dummies' fields of the last pass
     std::vector<FluidRates<Dim>> rates_n_;
     std::vector<FluidRates<Dim>> rates_half_;
     std::optional<TwoStepHistory<Dim>> history_;  // two_step_verlet only: v, rho and dt of the step before
