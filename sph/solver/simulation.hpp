@@ -41,17 +41,15 @@
 #include <vector>
 
 #include "boundaries/mirror_ghosts.hpp"
-#include "boundaries/wall_pressure_adami.hpp"
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
 #include "neighbours/neighbour_search.hpp"
 #include "solver/density_reinitialisation.hpp"
 #include "solver/escape_check.hpp"
 #include "solver/initial_state.hpp"
-#include "solver/listed_sources.hpp"
 #include "solver/phase_times.hpp"
 #include "solver/rate_pass.hpp"
-#include "solver/source_assembly.hpp"
+#include "solver/state_sources.hpp"
 #include "solver/state_updates.hpp"
 #include "solver/two_step_verlet.hpp"
 #include "solver/verlet_lists.hpp"
@@ -69,8 +67,8 @@ public:
         : scheme_(scheme.kind), euler_every_(scheme.euler_every), density_filter_(density_filter),
           pairwise_(neighbours.pairs == PairEvaluation::once ? std::optional<PairwiseRates<PhysicsT>>(std::in_place) : std::nullopt),
           phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
-          dummies_(std::move(init.dummies)), dummy_volume_(init.dummy_volume), ghost_maker_(std::move(ghosts)), limits_(limits) {
-        wall_pressure_.gravity = phys_.gravity;
+          ghost_maker_(std::move(ghosts)), limits_(limits),
+          sources_(std::move(init.dummies), init.dummy_volume, phys.gravity, neighbours.search == NeighbourSearch::verlet_lists) {
         const Real support = phys_.kernel.support_radius();
         if (neighbours.search == NeighbourSearch::verlet_lists)
             lists_.emplace(support, neighbours.skin * support, neighbours.pairs == PairEvaluation::once);
@@ -166,12 +164,11 @@ public:
     const CellList<Dim>& fluid_cells() const { return fluid_cells_; }
     const WallParticles<Dim>& walls() const { return walls_; }
     // Adami wall dummies (empty without), the block holding their pressure and density of the refreshed
-    // state (over Verlet lists the pass's own, unless a measurement gathered the combined one since), and
-    // dummy w's slot in it.
-    const WallParticles<Dim>& dummies() const { return dummies_; }
-    const SourceBlock<Dim>& dummy_block() const { return dummies_listed() ? listed_.block() : sources_.block(); }
-    Index dummy_slot(Index w) const { return dummies_listed() ? listed_.dummy_slot(w) : sources_.dummy_slot(w); }
-    Real dummy_volume() const { return dummy_volume_; }  // V_w of each dummy [m^Dim]
+    // state, and dummy w's slot in it (solver/state_sources.hpp).
+    const WallParticles<Dim>& dummies() const { return sources_.dummies(); }
+    const SourceBlock<Dim>& dummy_block() const { return sources_.dummy_block(); }
+    Index dummy_slot(Index w) const { return sources_.dummy_slot(w); }
+    Real dummy_volume() const { return sources_.dummy_volume(); }  // V_w of each dummy [m^Dim]
     const CellGrid<Dim>& grid() const { return grid_; }
     const TimeStepBounds& last_bounds() const { return bounds_; }
     Real time() const { return time_; }
@@ -182,26 +179,17 @@ public:
     // Rates, ghosts and sources of the current state (valid after refresh(); over Verlet lists without
     // wall dummies the sources only after ensure_sources()).
     const std::vector<FluidRates<Dim>>& rates() const { return rates_n_; }
-    const SourceBlock<Dim>& sources() const { return sources_.block(); }
-    const CellList<Dim>& source_cells() const { return sources_.cells(); }
-    // What a body force reads of the refreshed state: every ghost and dummy, and the Type I walls. Over
-    // Verlet lists the pass's ghost block: in each cell the combined block's order, so the same sums.
-    Neighbourhood<Dim> body_neighbourhood() const {
-        if (lists_) return listed_.boundary_neighbourhood(walls_, wall_cells_);
-        return neighbourhood_of(sources(), source_cells(), walls_, wall_cells_);
-    }
-    // What on-face sensors read of the refreshed state: the combined block; over Verlet lists the pass's
-    // fluid view and its block of ghosts and dummies, the same sources, unless the combined block was
-    // gathered since (as dummy_block()).
+    const SourceBlock<Dim>& sources() const { return sources_.combined(); }
+    const CellList<Dim>& source_cells() const { return sources_.combined_cells(); }
+    // What a body force and on-face sensors read of the refreshed state (solver/state_sources.hpp).
+    Neighbourhood<Dim> body_neighbourhood() const { return sources_.body_neighbourhood(walls_, wall_cells_); }
     FaceSources<Dim> face_sources() const {
-        if (!dummies_listed()) return {{view_of(sources_.block())}, {sources_.cells().ranges()}, 1};
-        if (!fresh_ || listed_.fluid_view().x != fluid_.x.data())
-            throw std::logic_error("the listed sources lag the state: refresh() it first");
-        return listed_.face_sources(fluid_cells_.ranges());
+        if (!fresh_ && sources_.dummies_listed()) throw std::logic_error("the listed sources lag the state: refresh() it first");
+        return sources_.face_sources(fluid_, fluid_cells_.ranges());
     }
     // The combined block of the refreshed state, for the measurements that read it (the neighbour
     // count), gathered when the pass skipped it.
-    void ensure_sources() { if (sources_.stale()) gather_sources(fluid_); }
+    void ensure_sources() { if (sources_.combined_stale()) gather_sources(fluid_); }
     const CellList<Dim>& wall_cells() const { return wall_cells_; }
     PhaseTimes& phase_times() { return times_; }
     const std::vector<SolidBody<Dim>>& bodies() const { return bodies_; }
@@ -271,7 +259,6 @@ private:
             ghost_maker_.update_velocities(fluid_, ghosts_);
         }
         const auto timed = times_.time(Phase::sources);
-        if (lists_) listed_.copy_ghost_velocities(ghosts_);  // what a body force reads over lists
         sources_.copy_velocities(fluid_, ghosts_);
         fresh_ = true;
     }
@@ -294,8 +281,7 @@ private:
         make_ghosts(fluid_);
         gather_sources(fluid_);
         const auto timed = times_.time(Phase::filter);
-        density_filter_->apply(phys_.kernel, phys_.eos, fluid_,
-                               neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_), filtered_rho_);
+        density_filter_->apply(phys_.kernel, phys_.eos, fluid_, sources_.combined_neighbourhood(walls_, wall_cells_), filtered_rho_);
     }
 
     // Rates of every fluid particle of state f (What = density: d rho/dt and XSPH only).
@@ -305,8 +291,8 @@ private:
         make_ghosts(f);
         gather_sources(f);
         const auto timed = times_.time(Phase::pairs);
-        rate_pass<What>(phys_, f, neighbourhood_of(sources_.block(), sources_.cells(), walls_, wall_cells_),
-                        sources_.cells().order(), pairwise_ ? &*pairwise_ : nullptr, rates);
+        rate_pass<What>(phys_, f, sources_.combined_neighbourhood(walls_, wall_cells_), sources_.combined_cells().order(),
+                        pairwise_ ? &*pairwise_ : nullptr, rates);
     }
 
     // The same over Verlet lists. f is fluid_ or half_, which a new build sorts (with what follows the fluid's order).
@@ -323,17 +309,9 @@ private:
         // The pass does not read the combined block: the dummies' pressure comes from the fluid view, and
         // on-face sensors read both views (face_sources()). A measurement that needs the combined block
         // gathers it for the state a step ends in (ensure_sources()).
-        if (&f == &fluid_) sources_.mark_stale();
-        {
-            const auto timed = times_.time(Phase::sources);
-            listed_.gather(grid_, f, ghosts_, dummies_);
-            if (!dummies_.x.empty()) {
-                const auto timed_wall = times_.time(Phase::wall_pressure);
-                listed_.extrapolate_wall_pressure(phys_.kernel, phys_.eos, wall_pressure_, fluid_cells_.ranges(), dummies_, dummy_volume_);
-            }
-        }
+        sources_.gather_listed(grid_, f, ghosts_, fluid_cells_.ranges(), phys_.kernel, phys_.eos, times_, &f == &fluid_);
         const auto timed = times_.time(Phase::pairs);
-        rate_pass<What>(phys_, f, listed_.neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
+        rate_pass<What>(phys_, f, sources_.listed_neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
     }
 
     // Builds the lists again when f has moved too far from their build: the fluid (and the half state,
@@ -352,10 +330,6 @@ private:
         lists_->build(f.x, fluid_cells_.ranges(), bodies_, listed_walls());
     }
 
-    // The dummies' fields (and the sources on-face sensors read) are the listed block's: the lists' pass
-    // gathered it and nothing the combined block since.
-    bool dummies_listed() const { return lists_ && sources_.stale(); }
-
     // The Type I wall particles for the lists' wall rows: within the reach of their force.
     ListedWalls<Dim> listed_walls() const { return {walls_.x.data(), wall_cells_.ranges(), phys_.wall_force.r0}; }
 
@@ -364,33 +338,19 @@ private:
         ghost_maker_.make(f, ghosts_, ghost_parts_);
     }
 
-    // Fluid, ghosts and wall dummies, copied in cell order into the source block.
-    void gather_sources(const FluidParticles<Dim>& f) {
-        const auto timed = times_.time(Phase::sources);
-        sources_.gather(grid_, f, ghosts_, dummies_);
-        dummy_pressure();
-    }
-
-    void dummy_pressure() {
-        if (dummies_.x.empty()) return;
-        const auto timed = times_.time(Phase::wall_pressure);
-        sources_.extrapolate_wall_pressure(phys_.kernel, phys_.eos, wall_pressure_, dummies_, dummy_volume_);
-    }
+    // Fluid, ghosts and wall dummies, copied in cell order into the combined block.
+    void gather_sources(const FluidParticles<Dim>& f) { sources_.gather_combined(grid_, f, ghosts_, phys_.kernel, phys_.eos, times_); }
 
     TimeScheme scheme_;
     int euler_every_;
     std::optional<ShepardDensityFilter> density_filter_;
     std::optional<PairwiseRates<PhysicsT>> pairwise_;  // set: each fluid pair evaluated once
     std::optional<VerletLists<Dim>> lists_;            // set: [neighbours] search = "verlet_lists"
-    ListedSources<Dim> listed_;
     PhysicsT phys_;
     FluidParticles<Dim> fluid_;
     FluidParticles<Dim> half_;
     std::vector<SolidBody<Dim>> bodies_;
     WallParticles<Dim> walls_;
-    WallParticles<Dim> dummies_;  // Adami wall dummies, fixed
-    Real dummy_volume_;           // V_w [m^Dim]
-    WallPressureAdami2012<Dim> wall_pressure_{};
     GhostMaker<Dim> ghost_maker_;
     TimeStepLimits limits_;
     TimeStepBounds bounds_{};
@@ -399,7 +359,7 @@ private:
     CellList<Dim> wall_cells_;
     Ghosts<Dim> ghosts_;
     std::vector<Ghosts<Dim>> ghost_parts_;  // per-chunk scratch of make_ghosts
-    SourceAssembly<Dim> sources_;
+    StateSources<Dim> sources_;  // the ghosts' and dummies' blocks of the current state
     std::vector<FluidRates<Dim>> rates_n_;
     std::vector<FluidRates<Dim>> rates_half_;
     std::optional<TwoStepHistory<Dim>> history_;  // two_step_verlet only: v, rho and dt of the step before
