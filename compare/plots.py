@@ -181,13 +181,25 @@ def pareto_front(points):
     return front
 
 
+def speed_error_points(entries, key, scale):
+    """The (wall time [s], error * scale, entry) points of one panel: (completed, stopped early).
+
+    A run that stopped before its end time (status "unstable" or "interrupted") has only a partial wall
+    time and the errors of a partial record, so it is drawn apart and kept off the Pareto front."""
+    pts = [(e["wall_s"], e[key] * scale, e) for e in entries
+           if e.get("wall_s") and e.get(key) is not None and not ("vof" in key and e["label"] == e["reference"])]
+    done = [p for p in pts if p[2].get("status", "completed") == "completed"]
+    return done, [p for p in pts if p[2].get("status", "completed") != "completed"]
+
+
 def speed_vs_error(entries, path, errors=None):
     """Wall time [s] (log) vs front error [m] and vs the mean |filtered peak error| of the pressure
-    sensors, one marker per run, Pareto front per error measure.
+    sensors, one marker per run, Pareto front per error measure over the completed runs.
 
     entries: metrics.json run entries. Runs without a value for an error are left out of that panel;
     the reference is left out of the panels against itself. errors: {run label: {key: GCI or None}},
     drawn as error bars (+- GCI, the key's unit); a run whose series gives no number is marked open.
+    A run that stopped early is a red cross labelled with its status and end time.
     """
     errors = errors or {}
     panels = [("front_rms_error_lab_m", "front RMS error vs Martin & Moyce [m]", 1.0),
@@ -196,8 +208,12 @@ def speed_vs_error(entries, path, errors=None):
                "mean |filtered peak error| P1-P3 vs finest VOF [%]", 100.0)]
     fig, axes = plt.subplots(1, 3, figsize=(17, 4.6))
     for ax, (key, ylabel, scale) in zip(axes, panels):
-        pts = [(e["wall_s"], e[key] * scale, e) for e in entries
-               if e.get("wall_s") and e.get(key) is not None and not ("vof" in key and e["label"] == e["reference"])]
+        pts, stopped = speed_error_points(entries, key, scale)
+        for w, err, e in stopped:
+            end = e.get("end_time_s")
+            ax.plot(w, err, "x", color="tab:red", ms=8, mew=2,
+                    label=f"{e['label']} ({e['status']} at t = {end:.3g} s)" if end is not None else f"{e['label']} ({e['status']})")
+            ax.annotate(e["label"], (w, err), fontsize=7, xytext=(4, 4), textcoords="offset points")
         for w, err, e in pts:
             gci = errors.get(e["label"], {}).get(key)
             marker = "o" if e["method"] == "sph" else "s"
@@ -224,6 +240,6 @@ def speed_vs_error(entries, path, errors=None):
         ax.set_xlabel("wall time [s] (log)")
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3, which="both")
-        if pts:
+        if pts or stopped:
             ax.legend(fontsize=7)
     return _save(fig, path)

@@ -244,7 +244,8 @@ def _scene(scene, runs, out_dir, result, filter_hz):
     made.append((p, "wall time vs front error and vs the mean |filtered peak error| of "
                     f"{', '.join(metrics.SUMMARY_SENSORS)}, one marker per run, Pareto front dotted; error bars: "
                     "+- the run's GCI of that error (its series' grid convergence, this run as the fine level), "
-                    "open markers: no number (oscillatory, divergent, or the coarsest run of its series)"))
+                    "open markers: no number (oscillatory, divergent, or the coarsest run of its series); red crosses: runs "
+                    "that stopped early, at their partial wall time, off the Pareto front"))
     sph = [r for r in runs if r.method == "sph" and r.particle_files()]
     sph_snap = min(sph, key=lambda r: r.resolution_m) if sph else None
     vof_snap = _vof_with_fields(runs, facts.get("snapshot_times", ()), ref)

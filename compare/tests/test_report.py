@@ -58,6 +58,18 @@ def test_pareto_front():
     assert plots.pareto_front(pts) == [0, 1, 3]
 
 
+def test_a_run_that_stopped_early_is_drawn_apart_and_kept_off_the_pareto_front(tmp_path):
+    def entry(label, wall, err, status="completed"):
+        return {"label": label, "reference": "VOF level 2", "method": "sph", "wall_s": wall,
+                "front_rms_error_lab_m": err, "status": status, "end_time_s": 0.5 if status != "completed" else 1.0}
+    entries = [entry("a", 10.0, 0.03), entry("b", 40.0, 0.01), entry("stopped", 5.0, 0.001, "unstable")]
+    done, stopped = plots.speed_error_points(entries, "front_rms_error_lab_m", 1.0)
+    assert [p[2]["label"] for p in done] == ["a", "b"] and [p[2]["label"] for p in stopped] == ["stopped"]
+    # faster and better than both, it would have been the whole front
+    assert plots.pareto_front([(p[0], p[1]) for p in done]) == [0, 1]
+    assert plots.speed_vs_error(entries, tmp_path / "s.png").stat().st_size > 1000
+
+
 def test_filter_below_100_hz_is_refused_and_another_is_used(tmp_path):
     for cmd in (["report", str(DATA / "vof_sample")], ["campaign", "--dry-run"]):
         r = subprocess.run([sys.executable, str(COMPARE / cmd[0]), *cmd[1:], "--output", str(tmp_path / "o"),
