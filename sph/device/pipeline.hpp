@@ -126,8 +126,9 @@ public:
         ParticleGuard<Dim> d = g;
         d.obstacles = Backend::data(obstacles_);
         const Vec<Dim>* x = Backend::data(s_.x);
+        const Vec<Dim>* v = Backend::data(s_.v);
         const Real* rho = Backend::data(s_.rho);
-        return Backend::reduce(n_, 0L, SURGE_LAMBDA(Index i) { return long(d.flagged(x[i], rho[i])); },
+        return Backend::reduce(n_, 0L, SURGE_LAMBDA(Index i) { return long(d.flagged(x[i], v[i], rho[i])); },
                                SURGE_LAMBDA(long a, long b) { return a + b; }, ws_);
     }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Where a particle is with respect to the solids: inside the fluid region, through a wall of the tank or
 // an obstacle (the run is broken), or gone over the walls of an open tank (a splash leaving the domain,
-// as water leaves interFoam's atmosphere).
+// as water leaves interFoam's atmosphere); and whether its density or its speed has left what weak
+// compressibility describes.
 #pragma once
 
 #include <algorithm>
@@ -63,8 +64,10 @@ SURGE_HD Whereabouts whereabouts(const Vec<Dim>& x, const Box<Dim>& tank, const 
 }
 
 // What the run loop's guard asks of every particle after a step, as one predicate the host and a
-// device evaluate alike: is it through a wall or an obstacle, gone over an open tank's walls, or
-// outside the density band around rho0?
+// device evaluate alike: is it through a wall or an obstacle, gone over an open tank's walls, outside
+// the density band around rho0, or faster than sound? The last: weak compressibility holds for Mach
+// numbers |v| / c0 well below 1 (density errors ~ Mach^2), and c0 = sqrt(200 g H) is some 10 times the
+// fastest surge, so a particle past c0 is being driven by a numerical failure, not by the flow.
 template <int Dim>
 struct ParticleGuard {
     Box<Dim> tank;
@@ -73,6 +76,7 @@ struct ParticleGuard {
     int n_obstacles;
     double rho0;          // [kg/m^3]
     double density_band;  // |rho / rho0 - 1| beyond this stops the run [-]
+    double max_speed;     // [m/s] c0: a faster particle stops the run
 
     SURGE_HD Whereabouts where_is(const Vec<Dim>& x) const {
         Whereabouts w = whereabouts(x, tank, escape);
@@ -86,10 +90,17 @@ struct ParticleGuard {
         return (e < 0 ? -e : e) > density_band;
     }
 
-    // The particle needs the guard's attention (a stop, or a removal): out_of_band(rho) or where_is(x) not
-    // inside (tests/test_guard_predicate.cpp checks the one against the other).
-    SURGE_HD bool flagged(const Vec<Dim>& x, double rho) const {
-        bool out = outside_tank_or_band(x, rho);
+    // |v| > max_speed (a NaN velocity is not: its non-finite time step stops the run first).
+    SURGE_HD bool too_fast(const Vec<Dim>& v) const {
+        double v2 = v[0] * v[0];  // by hand, not squaredNorm(): the count's loop stays vectorised
+        for (int a = 1; a < Dim; ++a) v2 += v[a] * v[a];
+        return v2 > max_speed * max_speed;
+    }
+
+    // The particle needs the guard's attention (a stop, or a removal): out_of_band(rho), too_fast(v) or
+    // where_is(x) not inside (tests/test_guard_predicate.cpp checks the one against the others).
+    SURGE_HD bool flagged(const Vec<Dim>& x, const Vec<Dim>& v, double rho) const {
+        bool out = outside_tank_band_or_speed(x, v, rho);
         for (int b = 0; b < n_obstacles; ++b) out |= deep_inside(x, obstacles[b], escape.tolerance);
         return out;
     }
@@ -97,15 +108,16 @@ struct ParticleGuard {
     // flagged() but for the obstacles, without a branch: whereabouts() is not inside when the sum is not
     // finite, x is below the floor or beside the footprint (through a side wall, or gone over it), or
     // above the top of a closed tank or above an open one's ceiling.
-    SURGE_HD bool outside_tank_or_band(const Vec<Dim>& x, double rho) const {
+    SURGE_HD bool outside_tank_band_or_speed(const Vec<Dim>& x, const Vec<Dim>& v, double rho) const {
         const TankSides s = tank_sides(x, tank, escape);
-        return !s.finite | s.below | s.beside | (s.above & (!escape.open_top | s.over_ceiling)) | out_of_band(rho);
+        return !s.finite | s.below | s.beside | (s.above & (!escape.open_top | s.over_ceiling)) | out_of_band(rho) |
+               too_fast(v);
     }
 };
 
 // How many fluid particles the guard flags (host, in parallel): nearly every step none, and the run loop
 // then skips its serial pass that names them. flagged() in blocks, the tank and the density band in
-// one sweep, then a sweep per obstacle: each a vectorised loop (a particle at a time, the obstacles'
+// one sweep with the speeds, then a sweep per obstacle: each a vectorised loop (a particle at a time, the obstacles'
 // loop inside, it was not; 4 ns a particle, 2 % of a 2D step).
 template <int Dim>
 long count_flagged(const ParticleGuard<Dim>& g, const FluidParticles<Dim>& f) {
@@ -116,9 +128,10 @@ long count_flagged(const ParticleGuard<Dim>& g, const FluidParticles<Dim>& f) {
     for (Index b = 0; b < n; b += block) {
         const Index m = std::min(block, n - b);
         const Vec<Dim>* x = f.x.data() + b;
+        const Vec<Dim>* v = f.v.data() + b;
         const Real* rho = f.rho.data() + b;
         std::int64_t out[block];  // 64 bits, as wide as the doubles read: GCC 12 vectorises no narrower
-        for (Index k = 0; k < m; ++k) out[k] = g.outside_tank_or_band(x[k], rho[k]);
+        for (Index k = 0; k < m; ++k) out[k] = g.outside_tank_band_or_speed(x[k], v[k], rho[k]);
         for (int o = 0; o < g.n_obstacles; ++o) {
             const Box<Dim> box = g.obstacles[o];
             const double tol = g.escape.tolerance;

@@ -26,6 +26,7 @@ struct RunContext {
     DiagnosticsParams diagnostics;
     EscapeParams escape;
     double density_band;        // [-] a density outside (1 -/+ band) rho0 means the run has broken
+    double max_speed;           // [m/s] c0: a particle faster than sound means the run has broken
     double min_dt;              // [s] a step below this means the run has collapsed
     std::string engine_version;
     CheckpointIdentity identity;

@@ -187,7 +187,7 @@ private:
 
     ParticleGuard<Dim> guard() const {
         return {ctx_.tank, ctx_.escape, ctx_.obstacles.data(), static_cast<int>(ctx_.obstacles.size()),
-                ctx_.diagnostics.rho0(), ctx_.density_band};
+                ctx_.diagnostics.rho0(), ctx_.density_band, ctx_.max_speed};
     }
 
     // Stops on a particle through a wall or with a density outside the band; removes splashes that
@@ -198,14 +198,18 @@ private:
         if (sim_.count_flagged(g) == 0) return;
         const auto& f = sim_.fluid();
         std::vector<char> keep(f.size(), 1);
-        long escaped = 0, crossed = 0, dense = 0;
-        std::ostringstream where, density;
+        long escaped = 0, crossed = 0, dense = 0, fast = 0;
+        std::ostringstream where, density, speed;
         where.precision(4);
         density.precision(4);
+        speed.precision(4);
         for (Index i = 0; i < f.size(); ++i) {
             if (g.out_of_band(f.rho[i]) && dense++ < 5)
                 density << "\n    particle id " << f.id[i] << " at (" << f.x[i].transpose() << ") m, rho = " << f.rho[i]
                         << " kg/m^3";
+            if (g.too_fast(f.v[i]) && fast++ < 5)
+                speed << "\n    particle id " << f.id[i] << " at (" << f.x[i].transpose() << ") m, |v| = " << f.v[i].norm()
+                      << " m/s, rho = " << f.rho[i] << " kg/m^3" << fluid_neighbourhood(sim_.physics(), f, i);
             const Whereabouts w = g.where_is(f.x[i]);
             if (w == Whereabouts::inside) continue;
             if (w == Whereabouts::escaped) {
@@ -226,6 +230,14 @@ private:
                  << " rho0:" << density.str();
             stop(band.str(), "compression beyond weak compressibility (sound speed too low for the impact) or "
                              "tensile clumping (particles pulled together by negative pressure)");
+        }
+        if (fast > 0) {
+            std::ostringstream mach;
+            mach << fast << " particles move faster than the sound speed c0 = " << ctx_.max_speed << " m/s:" << speed.str();
+            stop(mach.str(), "a flow faster than its sound speed (c0 too low for the surge), or a particle driven without "
+                             "bound: in a clump (pairing or tensile instability) an XSPH weight above 1 moves it against "
+                             "its own velocity, so a wall force or the pressure accelerates it while it stays put (see "
+                             "each particle's XSPH weight)");
         }
         if (escaped > 0) {
             sim_.remove_particles(keep);

@@ -60,6 +60,7 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts, Checkpoint* 
     ctx.escape = EscapeParams{0.5 * dx, scene.open_top, init.domain.hi[Dim - 1]};
     for (std::size_t k = 1; k < init.bodies.size(); ++k) ctx.obstacles.push_back(init.bodies[k].box);
     ctx.density_band = 0.5;
+    ctx.max_speed = c0;
     ctx.min_dt = 1e-3 * limits.courant * h / c0;
     ctx.engine_version = SURGE_VERSION;
     ctx.identity = checkpoint_identity(scene, opts);
