@@ -18,52 +18,48 @@
 namespace surge {
 namespace {
 
-TEST(GuardRails, TooLowASoundSpeedStopsOnTheSpeedOfSound) {
-    // c0 = 1 m/s against a 2 m/s surge: the flow outruns its sound speed (Mach 2 at the front).
-    const Scene s = read_scene(test::source("tests/scenes/plain_dam_break_2d.toml"),
-                               {"equation_of_state.sound_speed=1.0", "output_interval=1.0"});
+// Runs the plain dam break with `sets` into `output`, which must stop unstable: its message, after
+// checking that run.json says so ("" when the run went on).
+std::string stop_message(const std::filesystem::path& output, const std::vector<std::string>& sets) {
+    const Scene s = read_scene(test::source("tests/scenes/plain_dam_break_2d.toml"), sets);
     RunOptions opts;
-    opts.output = test::fresh_output("guard_speed");
+    opts.output = output;
+    std::string m;
     try {
         run_scene(s, opts);
-        FAIL() << "the run went on";
+        ADD_FAILURE() << "the run went on";
     } catch (const InstabilityError& e) {
-        const std::string m = e.what();
-        EXPECT_NE(m.find("run stopped at step "), std::string::npos) << m;
-        EXPECT_NE(m.find("move faster than the sound speed c0 = 1 m/s"), std::string::npos) << m;
-        EXPECT_NE(m.find("particle id "), std::string::npos) << m;
-        EXPECT_NE(m.find("likely cause: a flow faster than its sound speed"), std::string::npos) << m;
-        EXPECT_NE(m.find("fluid neighbours within 2h"), std::string::npos) << m;
-        EXPECT_NE(m.find("XSPH weight"), std::string::npos) << m;
-        EXPECT_EQ(m.find("density outside"), std::string::npos) << m;  // it stopped on the first to go
+        m = e.what();
     }
-    // The state at t = 0 and the last state, nothing after it.
-    EXPECT_EQ(test::pvd_files(opts.output / "particles" / "particles.pvd").size(), 2u);
     std::ifstream in(opts.output / "run.json");
     const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(json.find("\"status\": \"unstable\""), std::string::npos) << json;
+    return m;
+}
+
+TEST(GuardRails, TooLowASoundSpeedStopsOnTheSpeedOfSound) {
+    // c0 = 1 m/s against a 2 m/s surge: the flow outruns its sound speed (Mach 2 at the front).
+    const auto output = test::fresh_output("guard_speed");
+    const std::string m = stop_message(output, {"equation_of_state.sound_speed=1.0", "output_interval=1.0"});
+    EXPECT_NE(m.find("run stopped at step "), std::string::npos) << m;
+    EXPECT_NE(m.find("move faster than the sound speed c0 = 1 m/s"), std::string::npos) << m;
+    EXPECT_NE(m.find("particle id "), std::string::npos) << m;
+    EXPECT_NE(m.find("likely cause: a flow faster than its sound speed"), std::string::npos) << m;
+    EXPECT_NE(m.find("fluid neighbours within 2h"), std::string::npos) << m;
+    EXPECT_NE(m.find("XSPH weight"), std::string::npos) << m;
+    EXPECT_EQ(m.find("density outside"), std::string::npos) << m;  // it stopped on the first to go
+    // The state at t = 0 and the last state, nothing after it.
+    EXPECT_EQ(test::pvd_files(output / "particles" / "particles.pvd").size(), 2u);
 }
 
 TEST(GuardRails, AColumnTooDeepForItsSoundSpeedStopsOnTheDensityBand) {
     // c0 = 0.5 m/s under 0.2 m of water: the hydrostatic Tait density at the floor,
     // (1 + 7 g H / c0^2)^(1/7) rho0 = 1.78 rho0, is far outside weak compressibility while nothing moves yet.
-    const Scene s = read_scene(test::source("tests/scenes/plain_dam_break_2d.toml"),
-                               {"equation_of_state.sound_speed=0.5", "output_interval=1.0"});
-    RunOptions opts;
-    opts.output = test::fresh_output("guard_density");
-    try {
-        run_scene(s, opts);
-        FAIL() << "the run went on";
-    } catch (const InstabilityError& e) {
-        const std::string m = e.what();
-        EXPECT_NE(m.find("run stopped at step 1,"), std::string::npos) << m;
-        EXPECT_NE(m.find("density outside 0.5-1.5 rho0"), std::string::npos) << m;
-        EXPECT_NE(m.find("particle id "), std::string::npos) << m;
-        EXPECT_NE(m.find("likely cause: compression beyond weak compressibility"), std::string::npos) << m;
-    }
-    std::ifstream in(opts.output / "run.json");
-    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_NE(json.find("\"status\": \"unstable\""), std::string::npos) << json;
+    const std::string m = stop_message(test::fresh_output("guard_density"), {"equation_of_state.sound_speed=0.5", "output_interval=1.0"});
+    EXPECT_NE(m.find("run stopped at step 1,"), std::string::npos) << m;
+    EXPECT_NE(m.find("density outside 0.5-1.5 rho0"), std::string::npos) << m;
+    EXPECT_NE(m.find("particle id "), std::string::npos) << m;
+    EXPECT_NE(m.find("likely cause: compression beyond weak compressibility"), std::string::npos) << m;
 }
 
 // The stopped run's clue to a clump: the XSPH weight epsilon sum_j (m_j / rho_bar_ij) W_ij is about 0.37
