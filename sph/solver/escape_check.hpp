@@ -116,9 +116,9 @@ struct ParticleGuard {
 };
 
 // How many fluid particles the guard flags (host, in parallel): nearly every step none, and the run loop
-// then skips its serial pass that names them. flagged() in blocks, the tank and the density band in
-// one sweep with the speeds, then a sweep per obstacle: each a vectorised loop (a particle at a time, the obstacles'
-// loop inside, it was not; 4 ns a particle, 2 % of a 2D step).
+// then skips its serial pass that names them. flagged() in blocks, the tank, the density band and the
+// speed in one sweep, then a sweep per obstacle: each a vectorised loop (a particle at a time, the
+// obstacles' loop inside, it was not; 4 ns a particle, 2 % of a 2D step).
 template <int Dim>
 long count_flagged(const ParticleGuard<Dim>& g, const FluidParticles<Dim>& f) {
     constexpr Index block = 512;

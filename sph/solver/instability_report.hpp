@@ -36,10 +36,10 @@ std::string energy_history(const FluidParticles<Dim>& f, const DiagnosticsParams
 
 // What the fluid around particle i says of a clump: its fluid neighbours within 2h, the nearest of them,
 // and, with XSPH, its weight epsilon sum_j (m_j / rho_bar_ij) W_ij over them (interactions/xsph.hpp).
-// Inside the fluid on a regular lattice at h = 1.3 dx it is about 0.37 at epsilon = 0.5; above 1 the XSPH drift,
-// v_i (1 - weight) + the neighbours' share, runs against the particle's own velocity: a force on it
-// then speeds it up without moving it away (a particle clump's blow-up, found on the modern preset at
-// 1 mm; bench/README.md). By brute force: it runs for a stopped run's few particles only.
+// Inside the fluid on a regular lattice at h = 1.3 dx it is about 0.37 at epsilon = 0.5; above 1 the
+// XSPH drift, v_i (1 - weight) + the neighbours' share, runs against the particle's own velocity: a
+// force on it then speeds it up without moving it away (a particle clump's blow-up, found on the modern
+// preset at 1 mm; stability/README.md, "What stops a run"). By brute force: it runs for a stopped run's few particles only.
 template <class PhysicsT, int Dim>
 std::string fluid_neighbourhood(const PhysicsT& phys, const FluidParticles<Dim>& f, Index i) {
     const double h = phys.kernel.support_radius() / 2, r_max = 2 * h;

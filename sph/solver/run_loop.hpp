@@ -190,8 +190,8 @@ private:
                 ctx_.diagnostics.rho0(), ctx_.density_band, ctx_.max_speed};
     }
 
-    // Stops on a particle through a wall or with a density outside the band; removes splashes that
-    // left an open tank, and says so. A parallel pass first asks whether any particle needs it; nearly
+    // Stops on a particle through a wall, with a density outside the band or faster than c0; removes
+    // splashes that left an open tank, and says so. A parallel pass first asks whether any particle needs it; nearly
     // every step none does, and the serial pass that names them is skipped.
     void check_particles() {
         const ParticleGuard<Dim> g = guard();
