@@ -35,6 +35,9 @@ MODELS = {
     # DualSPHysics' combination: its default time scheme with dissipating terms
     "modern terms, two-step Verlet": ["density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01",
                                       "xsph.neighbours=fluid", "time_stepping.scheme=two_step_verlet"],
+    # the modern terms with particle shifting (Lind et al. 2012), against the clumping under tension
+    "modern terms, shifting": ["density_diffusion.model=fourtakas_2019", "artificial_viscosity.alpha=0.01",
+                               "xsph.neighbours=fluid", "shifting.model=lind_2012"],
     "as written": [],  # a scene that already declares its model (the *_modern.toml presets)
 }
 ALL_MODELS = [m for m in MODELS if m != "as written"]

@@ -86,6 +86,10 @@ INSTANTIATE_TEST_SUITE_P(
         // Adami walls (dummies rebuilt from the checkpoint), Fourtakas diffusion, a Shepard filter every 7 steps
         test::SceneCase{"modern_shepard", "scenes/dam_break_obstacle_2d_modern.toml",
                    {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "density_reinitialisation.every=7"}},
+        // particle shifting over half rows (its sums from the state a checkpoint restores: nothing of its own kept)
+        test::SceneCase{"modern_shifting", "scenes/dam_break_obstacle_2d_modern.toml",
+                   {"particle_spacing=0.008", "end_time=0.1", "output_interval=0.01", "neighbours.search=verlet_lists",
+                    "neighbours.pair_evaluation=once", "shifting.model=lind_2012"}},
         test::SceneCase{"tall_3d", "scenes/tall_column_3d.toml", {"particle_spacing=0.05", "end_time=0.1", "output_interval=0.01"}}),
     [](const auto& info) { return std::string(info.param.name); });
 

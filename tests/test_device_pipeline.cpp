@@ -218,6 +218,10 @@ TEST(DevicePipeline, RefusesWhatItDoesNotRunBeforeTouchingAnyFile) {
     const std::string search = refusal(lists, options("pipeline_refused_lists", Device::host));
     EXPECT_NE(search.find("key 'neighbours.search'"), std::string::npos) << search;
 
+    const Scene shifted = read_scene(test::source("scenes/dam_break_obstacle_2d_modern.toml"), {"shifting.model=lind_2012"});
+    const std::string shift = refusal(shifted, options("pipeline_refused_shifting", Device::host));
+    EXPECT_NE(shift.find("[shifting]"), std::string::npos) << shift;
+
     const Scene plain = read_scene(test::source("scenes/dam_break_obstacle_2d.toml"));
     EXPECT_NE(refusal(plain, options("pipeline_refused_fp32", Device::cpu, Precision::fp32)).find("--precision fp32"),
               std::string::npos);

@@ -101,6 +101,22 @@ TEST(SceneErrors, TheSkinBelongsToVerletListsAndIsAFractionOfTheSupport) {
     EXPECT_NE(word.find("verlet_lists"), std::string::npos) << word;
 }
 
+TEST(SceneErrors, ShiftingTakesItsBoundsAndThresholdByDimension) {
+    const Scene two = read_scene(write_scene("shift_ok", std::string(valid) + "[shifting]\nmodel = \"lind_2012\"\n"));
+    ASSERT_TRUE(two.physics.shifting.has_value());
+    EXPECT_EQ(two.physics.shifting->free_surface_threshold, 1.5);
+    EXPECT_EQ(two.physics.shifting->coefficient, 2.0);
+    EXPECT_EQ(two.physics.shifting->max_shift, 0.1);
+    EXPECT_FALSE(read_scene(write_scene("shift_none", valid)).physics.shifting.has_value());
+    const std::string m = error_of("shift_threshold", std::string(valid) + "[shifting]\nfree_surface_threshold = 2.0\n");
+    EXPECT_TRUE(std::regex_search(m, std::regex("shift_threshold\\.toml:\\d+: key 'shifting\\.free_surface_threshold'"))) << m;
+    EXPECT_NE(m.find("expected 0 < threshold < 2"), std::string::npos) << m;
+    const std::string bound = error_of("shift_bound", std::string(valid) + "[shifting]\nmax_shift = 0.8\n");
+    EXPECT_NE(bound.find("key 'shifting.max_shift': expected 0 < max_shift <= 0.5, a fraction of dx"), std::string::npos) << bound;
+    const std::string unknown = error_of("shift_unknown", std::string(valid) + "[shifting]\ncoeficient = 2.0\n");
+    EXPECT_NE(unknown.find("unknown key 'shifting.coeficient'"), std::string::npos) << unknown;
+}
+
 TEST(SceneErrors, UnknownKeyNamesFileLineKeyAndTheKnownKeys) {
     const std::string m = error_of("unknown", "particle_spaceing = 0.01\n" + std::string(valid));
     EXPECT_TRUE(std::regex_search(m, std::regex("unknown\\.toml:1: unknown key 'particle_spaceing'"))) << m;

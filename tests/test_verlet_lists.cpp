@@ -381,6 +381,9 @@ INSTANTIATE_TEST_SUITE_P(
              {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01"}},
         Case{"modern_2d", "scenes/dam_break_obstacle_2d_modern.toml",
              {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01"}},
+        // shifting reads the lists' fluid view and ghost + dummy block, or the combined block
+        Case{"shifting_2d", "scenes/dam_break_obstacle_2d_modern.toml",
+             {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01", "shifting.model=lind_2012"}},
         Case{"predictor_corrector_2d", "scenes/dam_break_obstacle_2d.toml",
              {"particle_spacing=0.008", "end_time=0.01", "output_interval=0.01", "time_stepping.scheme=predictor_corrector"}},
         Case{"two_step_2d", "scenes/dam_break_obstacle_2d_modern.toml",

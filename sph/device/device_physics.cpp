@@ -26,6 +26,8 @@ std::optional<std::string> device_refusal(const Scene& scene, const RunOptions& 
         return where + "key 'time_stepping.scheme': the device pipeline runs \"verlet\" and \"predictor_corrector\"; "
                        "\"two_step_verlet\" is the CPU engine's";
     const PhysicsChoice& ph = scene.physics;
+    if (ph.shifting)
+        return where + "table [shifting]: particle shifting is the CPU engine's; the device pipeline does not shift";
     const char* supported = "the device pipeline runs the paper's baseline ([kernel] type = \"cubic_spline\", [viscosity] "
                             "model = \"lo_shao_2002\", [xsph], no artificial viscosity or density diffusion) and the "
                             "modern preset (the same with [artificial_viscosity] model = \"monaghan_1992\" and "

@@ -118,6 +118,20 @@ void read_physics(TableReader& top, Scene& s) {
         ph.density_reinitialisation = dr;
         r->finish();
     }
+    if (auto sh = top.table("shifting")) {
+        sh->word_or("model", {"lind_2012"}, "lind_2012");
+        ShiftingParams p;
+        const int d = s.dimensions;
+        p.coefficient = sh->number_or("coefficient", "-", p.coefficient);
+        p.free_surface_threshold = sh->number_or("free_surface_threshold", "-", d == 2 ? 1.5 : 2.75);
+        p.max_shift = sh->number_or("max_shift", "-", p.max_shift);
+        require(p.coefficient > 0, *sh, "coefficient", "expected A > 0 (D = A h |v| dt)");
+        require(p.free_surface_threshold > 0 && p.free_surface_threshold < d, *sh, "free_surface_threshold",
+                "expected 0 < threshold < " + std::to_string(d) + " (div r is the dimension count in the bulk)");
+        require(p.max_shift > 0 && p.max_shift <= 0.5, *sh, "max_shift", "expected 0 < max_shift <= 0.5, a fraction of dx");
+        ph.shifting = p;
+        sh->finish();
+    }
     if (auto w = top.table("walls")) {
         if (auto lj = w->table("lennard_jones")) {
             ph.repulsive_wall = true;

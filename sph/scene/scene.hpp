@@ -39,6 +39,12 @@ struct DensityReinitialisation {
     bool hydrostatic_correction = true; // neighbours referred to i's height (Fourtakas et al. 2019)
 };
 
+struct ShiftingParams {
+    double coefficient = 2.0;             // A in D = A h |v| dt [-] (DualSPHysics' default)
+    double free_surface_threshold = 1.5;  // div r at and below which a particle is on the free surface [-]
+    double max_shift = 0.1;               // largest shift in a step, a fraction of dx [-]
+};
+
 struct ArtificialViscosityParams {
     double alpha = 0.0;  // [-]
     double beta = 0.0;   // [-]
@@ -58,6 +64,7 @@ struct PhysicsChoice {
     DensityDiffusionKind density_diffusion = DensityDiffusionKind::none;
     std::optional<double> density_diffusion_delta;  // [-]
     std::optional<DensityReinitialisation> density_reinitialisation;
+    std::optional<ShiftingParams> shifting;         // Lind et al. 2012 particle shifting
     bool repulsive_wall = false;                    // Type I particles
     std::optional<double> wall_r0;                  // [m]; default dx
     std::optional<double> wall_strength;            // D [m^2/s^2]; default 5 g H

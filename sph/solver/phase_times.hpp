@@ -11,7 +11,7 @@
 
 namespace surge {
 
-enum class Phase { ghosts, sources, wall_pressure, pairs, integrate, sort, lists, filter, measurements, output, guards, count };
+enum class Phase { ghosts, sources, wall_pressure, pairs, integrate, sort, lists, filter, shifting, measurements, output, guards, count };
 
 struct PhaseTimes {
     std::array<double, static_cast<int>(Phase::count)> seconds{};
@@ -29,7 +29,7 @@ struct PhaseTimes {
         static const char* names[] = {"ghosts (Type II)", "source block: cell list + copy",
                                       "  of which wall pressure (Adami)", "pair passes", "kick and drift", "fluid sort (cell order)",
                                       "neighbour lists (sort + build)",
-                                      "density filter", "measurements", "output (particles, CSV)", "guard rails"};
+                                      "density filter", "particle shifting", "measurements", "output (particles, CSV)", "guard rails"};
         return names[k];
     }
 

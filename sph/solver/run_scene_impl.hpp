@@ -85,9 +85,11 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts, Checkpoint* 
         dd = DensityDiffusionMolteni2009{*ph.density_diffusion_delta, h, c0, eta2};
     if (ph.density_diffusion == DensityDiffusionKind::fourtakas_2019)
         dd = DensityDiffusionFourtakas2019{*ph.density_diffusion_delta, h, c0, eta2, rho_H};
-    std::optional<ShepardDensityFilter> density_filter;
+    StepCorrections corrections;
     if (const auto& dr = ph.density_reinitialisation)
-        density_filter = ShepardDensityFilter{dr->every, dr->hydrostatic_correction ? rho_H : HydrostaticOffset{0, 1.0 / eos.B}};
+        corrections.density_filter = ShepardDensityFilter{dr->every, dr->hydrostatic_correction ? rho_H : HydrostaticOffset{0, 1.0 / eos.B}};
+    if (const auto& sh = ph.shifting)
+        corrections.shifting = ParticleShiftingLind2012{sh->coefficient, sh->free_surface_threshold, sh->max_shift * dx};
 
     if (opts.log) {
         auto& log = *opts.log;
@@ -107,7 +109,7 @@ RunSummary run_scene_in(const Scene& scene, const RunOptions& opts, Checkpoint* 
                               std::decay_t<decltype(x)>, std::decay_t<decltype(d)>>;
             P phys{k, v, a, x, d, eos, lj, gravity};
             Simulation<P> sim(phys, std::move(init), ghosts, limits,
-                              TimeSchemeChoice{scene.time_stepping.scheme, scene.time_stepping.euler_every}, density_filter,
+                              TimeSchemeChoice{scene.time_stepping.scheme, scene.time_stepping.euler_every}, corrections,
                               NeighbourChoice{scene.neighbours.pair_evaluation, scene.neighbours.search, scene.neighbours.skin});
             if (opts.device != Device::cpu) {
                 // The device pipeline is compiled apart (solver/run_on_device.cpp), for its physics only.

@@ -31,7 +31,9 @@
 //
 // p = p(rho) from the equation of state after each density update. An optional density filter
 // (solver/density_reinitialisation.hpp) replaces rho every N steps, after the positions of the step
-// are final and before the rates of the new state are evaluated.
+// are final and before the rates of the new state are evaluated. Optional particle shifting
+// (solver/particle_shifting.hpp) moves the fluid at the start of each step, from the sources of the
+// refreshed state; the step then starts from the shifted positions with the rates evaluated before.
 #pragma once
 
 #include <omp.h>
@@ -44,6 +46,7 @@
 #include "integrate/time_scheme.hpp"
 #include "integrate/time_step.hpp"
 #include "neighbours/neighbour_search.hpp"
+#include "solver/concentration_sums.hpp"
 #include "solver/density_reinitialisation.hpp"
 #include "solver/escape_check.hpp"
 #include "solver/initial_state.hpp"
@@ -56,15 +59,22 @@
 
 namespace surge {
 
+// What a scene may add to the time step beside the rates, each absent unless it asks for it (then one
+// test a step).
+struct StepCorrections {
+    std::optional<ShepardDensityFilter> density_filter;
+    std::optional<ParticleShiftingLind2012> shifting;
+};
+
 template <class PhysicsT>
 class Simulation {
 public:
     static constexpr int Dim = PhysicsT::dim;
 
     Simulation(const PhysicsT& phys, InitialState<Dim> init, GhostMaker<Dim> ghosts, TimeStepLimits limits,
-               TimeSchemeChoice scheme = {}, std::optional<ShepardDensityFilter> density_filter = std::nullopt,
-               NeighbourChoice neighbours = {})
-        : scheme_(scheme.kind), euler_every_(scheme.euler_every), density_filter_(density_filter),
+               TimeSchemeChoice scheme = {}, StepCorrections corrections = {}, NeighbourChoice neighbours = {})
+        : scheme_(scheme.kind), euler_every_(scheme.euler_every), density_filter_(corrections.density_filter),
+          shifting_(corrections.shifting),
           pairwise_(neighbours.pairs == PairEvaluation::once ? std::optional<PairwiseRates<PhysicsT>>(std::in_place) : std::nullopt),
           phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           ghost_maker_(std::move(ghosts)), limits_(limits),
@@ -101,6 +111,7 @@ public:
         refresh();
         bounds_ = time_step_bounds(limits_, extremes(fluid_, rates_n_));
         const Real dt = bounds_.dt();
+        if (shifting_) shift_particles(dt);
         switch (scheme_) {
             case TimeScheme::verlet: verlet_step(dt); break;
             case TimeScheme::two_step_verlet: two_step_verlet_step(dt); break;
@@ -210,7 +221,10 @@ private:
         } else {
             fluid_cells_.build(grid_, fluid_.x);
         }
-        if (fresh_) {
+        if (!fresh_) return;
+        if (lists_ && lists_->valid()) {
+            listed_sources(fluid_);  // the blocks the state's last pass left, which shifting reads
+        } else {
             make_ghosts(fluid_);
             gather_sources(fluid_);
         }
@@ -273,6 +287,19 @@ private:
         fresh_ = false;
     }
 
+    // The fluid shifted from the refreshed state's sources (the combined block, or the lists' rows and
+    // their ghost + dummy block); a^n stays the rate evaluated before the shift, which is at most max_shift.
+    void shift_particles(Real dt) {
+        const FaceSources<Dim> sources = face_sources();  // refuses sources that lag the state
+        const auto timed = times_.time(Phase::shifting);
+        if (sources_.dummies_listed())  // over the lists, which the state's last pass read
+            concentration_sums(phys_.kernel, sources_.listed_neighbourhood(*lists_, walls_, wall_cells_), fluid_.size(),
+                               lists_->half(), concentration_, concentration_parts_);
+        else
+            concentration_sums(phys_.kernel, fluid_.x, sources, concentration_);
+        shifting_->apply(fluid_, concentration_, 0.5 * phys_.kernel.support_radius(), dt);
+    }
+
     // The step being taken is the filter's N-th.
     bool filter_due() const { return density_filter_ && (steps_ + 1) % density_filter_->every == 0; }
 
@@ -299,6 +326,13 @@ private:
     template <RatesOf What>
     void evaluate_listed(const FluidParticles<Dim>& f, std::vector<FluidRates<Dim>>& rates) {
         ensure_lists(f);
+        listed_sources(f);
+        const auto timed = times_.time(Phase::pairs);
+        rate_pass<What>(phys_, f, sources_.listed_neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
+    }
+
+    // The ghosts of f and the listed views of a pass over the lists, which hold for f.
+    void listed_sources(const FluidParticles<Dim>& f) {
         if (ghost_maker_.reach < lists_->wall_clearance()) {
             // The lists hold for f: the particles not near the walls at their build are out of the ghosts' reach.
             const auto timed = times_.time(Phase::ghosts);
@@ -310,8 +344,6 @@ private:
         // on-face sensors read both views (face_sources()). A measurement that needs the combined block
         // gathers it for the state a step ends in (ensure_sources()).
         sources_.gather_listed(grid_, f, ghosts_, fluid_cells_.ranges(), phys_.kernel, phys_.eos, times_, &f == &fluid_);
-        const auto timed = times_.time(Phase::pairs);
-        rate_pass<What>(phys_, f, sources_.listed_neighbourhood(*lists_, walls_, wall_cells_), pairwise_ ? &*pairwise_ : nullptr, rates);
     }
 
     // Builds the lists again when f has moved too far from their build: the fluid (and the half state,
@@ -344,6 +376,7 @@ private:
     TimeScheme scheme_;
     int euler_every_;
     std::optional<ShepardDensityFilter> density_filter_;
+    std::optional<ParticleShiftingLind2012> shifting_;
     std::optional<PairwiseRates<PhysicsT>> pairwise_;  // set: each fluid pair evaluated once
     std::optional<VerletLists<Dim>> lists_;            // set: [neighbours] search = "verlet_lists"
     PhysicsT phys_;
@@ -364,6 +397,8 @@ private:
     std::vector<FluidRates<Dim>> rates_half_;
     std::optional<TwoStepHistory<Dim>> history_;  // two_step_verlet only: v, rho and dt of the step before
     std::vector<Real> filtered_rho_;
+    std::vector<ConcentrationGradient<Dim>> concentration_;  // scratch of shift_particles
+    std::vector<std::vector<ConcentrationGradient<Dim>>> concentration_parts_;
     PhaseTimes times_;
     Real time_ = 0;
     long steps_ = 0;

@@ -46,6 +46,7 @@ public:
     Real list_radius() const { return support_ + skin_; }  // [m], also the cell grid's search radius
     Real skin() const { return skin_; }
     bool valid() const { return valid_; }
+    bool half() const { return half_; }  // rows hold j > i only
     void invalidate() { valid_ = false; }
     long builds() const { return builds_; }
 
