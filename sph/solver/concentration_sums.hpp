@@ -67,6 +67,7 @@ void concentration_sums(const Kernel& kernel, const ListedNeighbourhood<Dim>& nb
 #pragma omp parallel num_threads(threads)
     {
         if (half) {
+            const int team = omp_get_num_threads();  // the arrays of the threads that ran, no stale ones
             std::vector<ConcentrationGradient<Dim>>& mine = partial[omp_get_thread_num()];
             mine.assign(n, ConcentrationGradient<Dim>{});
 #pragma omp for schedule(static)
@@ -85,7 +86,7 @@ void concentration_sums(const Kernel& kernel, const ListedNeighbourhood<Dim>& nb
 #pragma omp for schedule(static)
             for (Index i = 0; i < n; ++i) {
                 ConcentrationGradient<Dim> s;
-                for (int t = 0; t < threads; ++t) {
+                for (int t = 0; t < team; ++t) {
                     s.grad_C += partial[t][i].grad_C;
                     s.div_r += partial[t][i].div_r;
                 }
