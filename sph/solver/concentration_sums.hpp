@@ -10,6 +10,7 @@
 // Half rows (pairs once) list each fluid pair once: both sides are summed from it, each thread into an
 // array of its own over its static share of the rows, and the arrays are added in thread order, so the
 // sums repeat on the same thread count and differ by round-off between counts (as the rate pass's do).
+// ShiftingPass: those sums, then the shift of every particle.
 #pragma once
 
 #include <omp.h>
@@ -109,5 +110,27 @@ void concentration_sums(const Kernel& kernel, const ListedNeighbourhood<Dim>& nb
         }
     }
 }
+
+// The shift of a step: every particle's sums, then the shift, with the sums' scratch kept between steps.
+template <int Dim>
+struct ShiftingPass {
+    ParticleShiftingLind2012 shifting;
+    std::vector<ConcentrationGradient<Dim>> sums;
+    std::vector<std::vector<ConcentrationGradient<Dim>>> partial;  // per thread, over half rows
+
+    // Over the sources a search keeps them in.
+    template <class Kernel>
+    void apply(const Kernel& kernel, FluidParticles<Dim>& f, const FaceSources<Dim>& in, Real dt) {
+        concentration_sums(kernel, f.x, in, sums);
+        shifting.apply(f, sums, 0.5 * kernel.support_radius(), dt);
+    }
+
+    // Over Verlet lists (half: rows of j > i only).
+    template <class Kernel>
+    void apply(const Kernel& kernel, FluidParticles<Dim>& f, const ListedNeighbourhood<Dim>& nb, bool half, Real dt) {
+        concentration_sums(kernel, nb, f.size(), half, sums, partial);
+        shifting.apply(f, sums, 0.5 * kernel.support_radius(), dt);
+    }
+};
 
 }  // namespace surge

@@ -54,17 +54,11 @@
 #include "solver/rate_pass.hpp"
 #include "solver/state_sources.hpp"
 #include "solver/state_updates.hpp"
+#include "solver/step_corrections.hpp"
 #include "solver/two_step_verlet.hpp"
 #include "solver/verlet_lists.hpp"
 
 namespace surge {
-
-// What a scene may add to the time step beside the rates, each absent unless it asks for it (then one
-// test a step).
-struct StepCorrections {
-    std::optional<ShepardDensityFilter> density_filter;
-    std::optional<ParticleShiftingLind2012> shifting;
-};
 
 template <class PhysicsT>
 class Simulation {
@@ -74,7 +68,7 @@ public:
     Simulation(const PhysicsT& phys, InitialState<Dim> init, GhostMaker<Dim> ghosts, TimeStepLimits limits,
                TimeSchemeChoice scheme = {}, StepCorrections corrections = {}, NeighbourChoice neighbours = {})
         : scheme_(scheme.kind), euler_every_(scheme.euler_every), density_filter_(corrections.density_filter),
-          shifting_(corrections.shifting),
+          shifting_(corrections.shifting ? std::optional<ShiftingPass<Dim>>(ShiftingPass<Dim>{*corrections.shifting, {}, {}}) : std::nullopt),
           pairwise_(neighbours.pairs == PairEvaluation::once ? std::optional<PairwiseRates<PhysicsT>>(std::in_place) : std::nullopt),
           phys_(phys), fluid_(std::move(init.fluid)), bodies_(std::move(init.bodies)), walls_(std::move(init.walls)),
           ghost_maker_(std::move(ghosts)), limits_(limits),
@@ -293,11 +287,9 @@ private:
         const FaceSources<Dim> sources = face_sources();  // refuses sources that lag the state
         const auto timed = times_.time(Phase::shifting);
         if (sources_.dummies_listed())  // over the lists, which the state's last pass read
-            concentration_sums(phys_.kernel, sources_.listed_neighbourhood(*lists_, walls_, wall_cells_), fluid_.size(),
-                               lists_->half(), concentration_, concentration_parts_);
+            shifting_->apply(phys_.kernel, fluid_, sources_.listed_neighbourhood(*lists_, walls_, wall_cells_), lists_->half(), dt);
         else
-            concentration_sums(phys_.kernel, fluid_.x, sources, concentration_);
-        shifting_->apply(fluid_, concentration_, 0.5 * phys_.kernel.support_radius(), dt);
+            shifting_->apply(phys_.kernel, fluid_, sources, dt);
     }
 
     // The step being taken is the filter's N-th.
@@ -376,7 +368,7 @@ private:
     TimeScheme scheme_;
     int euler_every_;
     std::optional<ShepardDensityFilter> density_filter_;
-    std::optional<ParticleShiftingLind2012> shifting_;
+    std::optional<ShiftingPass<Dim>> shifting_;
     std::optional<PairwiseRates<PhysicsT>> pairwise_;  // set: each fluid pair evaluated once
     std::optional<VerletLists<Dim>> lists_;            // set: [neighbours] search = "verlet_lists"
     PhysicsT phys_;
@@ -397,8 +389,6 @@ private:
     std::vector<FluidRates<Dim>> rates_half_;
     std::optional<TwoStepHistory<Dim>> history_;  // two_step_verlet only: v, rho and dt of the step before
     std::vector<Real> filtered_rho_;
-    std::vector<ConcentrationGradient<Dim>> concentration_;  // scratch of shift_particles
-    std::vector<std::vector<ConcentrationGradient<Dim>>> concentration_parts_;
     PhaseTimes times_;
     Real time_ = 0;
     long steps_ = 0;
