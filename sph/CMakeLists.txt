@@ -12,6 +12,7 @@ add_library(surge_sph
   io/run_record.cpp
   io/vtk_series.cpp
   scene/geometry_checks.cpp
+  scene/sensor_face.cpp
   scene/read_scene.cpp
   scene/table_reader.cpp
   solver/initial_state.cpp

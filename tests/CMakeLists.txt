@@ -17,6 +17,7 @@ add_executable(surge_tests
   test_stability.cpp
   test_modern_options.cpp
   test_particle_shifting.cpp
+  test_wall_force_sensor.cpp
   test_checkpoint_resume.cpp
   test_device_pipeline.cpp
   test_pairwise_rates.cpp

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "scene/scene.hpp"
+#include "scene/sensor_face.hpp"
 #include "solver/run_scene.hpp"
 #include "solver/startup_checks.hpp"
 #include "support/paths.hpp"
@@ -115,6 +116,50 @@ TEST(SceneErrors, ShiftingTakesItsBoundsAndThresholdByDimension) {
     EXPECT_NE(bound.find("key 'shifting.max_shift': expected 0 < max_shift <= 0.5, a fraction of dx"), std::string::npos) << bound;
     const std::string unknown = error_of("shift_unknown", std::string(valid) + "[shifting]\ncoeficient = 2.0\n");
     EXPECT_NE(unknown.find("unknown key 'shifting.coeficient'"), std::string::npos) << unknown;
+}
+
+// A wall_force sensor must sit on a wall face, its normal along an axis into the fluid; the face found
+// is the one the measurement reads.
+TEST(SceneErrors, WallForceSensorsSitOnAWallFace) {
+    auto sensor = [](const std::string& point, const std::string& normal, const std::string& reading = "wall_force") {
+        return std::string(valid) + "[[measurements.pressure]]\nname = \"S\"\npoint = " + point + "\nnormal = " + normal +
+               "\nreading = \"" + reading + "\"\n";
+    };
+    struct Case {
+        const char* point;
+        const char* normal;
+        int body, axis;
+        double sign, lo, hi;  // the face's extent along its other axis
+    };
+    for (const Case& c : {Case{"[0.5, 0.05]", "[-1.0, 0.0]", 1, 0, -1.0, 0.0, 0.1}, Case{"[0.6, 0.05]", "[1.0, 0.0]", 1, 0, 1.0, 0.0, 0.1},
+                          Case{"[0.55, 0.1]", "[0.0, 1.0]", 1, 1, 1.0, 0.5, 0.6}, Case{"[0.0, 0.1]", "[1.0, 0.0]", 0, 0, 1.0, 0.0, 0.5},
+                          Case{"[0.3, 0.0]", "[0.0, 1.0]", 0, 1, 1.0, 0.0, 1.0}, Case{"[1.0, 0.3]", "[-1.0, 0.0]", 0, 0, -1.0, 0.0, 0.5}}) {
+        SCOPED_TRACE(std::string(c.point) + " " + c.normal);
+        const Scene s = read_scene(write_scene("wall_force_ok", sensor(c.point, c.normal)));
+        ASSERT_EQ(s.measurements.pressure.size(), 1u);
+        EXPECT_EQ(s.measurements.pressure[0].reading, PressureReading::wall_force);
+        const std::optional<SensorFace> face = sensor_face(s, s.measurements.pressure[0]);
+        ASSERT_TRUE(face.has_value());
+        EXPECT_EQ(face->body, c.body);
+        EXPECT_EQ(face->axis, c.axis);
+        EXPECT_EQ(face->sign, c.sign);
+        EXPECT_EQ(face->lo[1 - c.axis], c.lo);
+        EXPECT_EQ(face->hi[1 - c.axis], c.hi);
+    }
+    EXPECT_EQ(read_scene(write_scene("kernel_reading", sensor("[0.0, 0.1]", "[1.0, 0.0]", "kernel"))).measurements.pressure[0].reading,
+              PressureReading::kernel);
+    for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+             {"off_face", sensor("[0.45, 0.05]", "[-1.0, 0.0]")},  // in the water, on no face
+             {"inward", sensor("[0.5, 0.05]", "[1.0, 0.0]")},      // the normal into the block
+             {"diagonal", sensor("[0.5, 0.05]", "[-0.6, 0.8]")},   // not along an axis
+             {"open_top", sensor("[0.3, 0.5]", "[0.0, -1.0]")},    // the open top is no wall
+             {"flush", sensor("[0.55, 0.0]", "[0.0, -1.0]")}}) {   // the block's foot, on the floor
+        const std::string m = error_of("wall_force_" + name, text);
+        EXPECT_NE(m.find("pressure sensor 'S' (reading = \"wall_force\")"), std::string::npos) << name << ": " << m;
+        EXPECT_NE(m.find("expected a point on a wall face"), std::string::npos) << name << ": " << m;
+    }
+    const std::string word = error_of("reading_word", sensor("[0.5, 0.05]", "[-1.0, 0.0]", "force"));
+    EXPECT_NE(word.find("expected one of \"kernel\", \"wall_force\", got \"force\""), std::string::npos) << word;
 }
 
 TEST(SceneErrors, UnknownKeyNamesFileLineKeyAndTheKnownKeys) {

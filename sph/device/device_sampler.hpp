@@ -41,21 +41,37 @@ struct DeviceSampler {
         read_points(plan.pressure, pressure, out, SURGE_LAMBDA(const PressureSensor<Dim>& q) {
             return q.on_face ? q.read_on_face(kernel, nb.sources, nb.source_cells) : q.read(kernel, f);
         });
-        using Force = SmallVec<Dim, double>;  // a plain aggregate, as a device reduction wants
+        const std::size_t first = out.size() - plan.pressure.size();
+        for (std::size_t k = 0; k < plan.pressure.size(); ++k)  // the sensors that read the wall's force
+            if (const int w = plan.pressure[k].wall_force; w >= 0) {
+                const WallForceSensor<Dim>& s = plan.wall_force[w];
+                out[first + k] = s.pressure(force_of(phys, f, nb, wall_body, s.force, s.weight));
+            }
         for (const BodyForce<Dim>& body : plan.forces) {
-            const Force F = Backend::reduce(
-                n, Force::Zero(),
-                SURGE_LAMBDA(Index i) {
-                    const Vec<Dim> c = body.contribution(phys, f, nb, wall_body, i);
-                    Force r;
-                    for (int a = 0; a < Dim; ++a) r[a] = c[a];
-                    return r;
-                },
-                SURGE_LAMBDA(Force a, const Force& b) { return a += b; }, ws);
+            const Vec<Dim> F = force_of(phys, f, nb, wall_body, body, Unweighted{});
             for (int a = 0; a < Dim; ++a) out.push_back(F[a]);
         }
         read_points(plan.gauges, gauges, out, SURGE_LAMBDA(const WaterGauge<Dim>& g) { return g.read(kernel, f); });
         read_points(plan.velocity, probes, out, SURGE_LAMBDA(const VelocityProbe<Dim>& v) { return v.read(kernel, f); });
+    }
+
+    // The force on `body`, each fluid particle's contribution weighted (BodyForce::read): a reduction over the fluid.
+    template <class PhysicsT, class Weight>
+    Vec<Dim> force_of(const PhysicsT& phys, const FluidView<Dim>& f, const Neighbourhood<Dim>& nb, const Index* wall_body,
+                      const BodyForce<Dim>& body, const Weight& weight) {
+        using Force = SmallVec<Dim, double>;  // a plain aggregate, as a device reduction wants
+        const Force F = Backend::reduce(
+            f.n, Force::Zero(),
+            SURGE_LAMBDA(Index i) {
+                const Vec<Dim> c = weight(f.x[i], body.contribution(phys, f, nb, wall_body, i));
+                Force r;
+                for (int a = 0; a < Dim; ++a) r[a] = c[a];
+                return r;
+            },
+            SURGE_LAMBDA(Force a, const Force& b) { return a += b; }, ws);
+        Vec<Dim> v;
+        for (int a = 0; a < Dim; ++a) v[a] = F[a];
+        return v;
     }
 
     // One value per point measurement, a thread each, appended to out.

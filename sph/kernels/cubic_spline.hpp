@@ -5,6 +5,7 @@
 //           = alpha_d (2 - q)^3 / 4              1 <  q <= 2
 //           = 0                                  q > 2
 //   alpha_d = 10 / (7 pi h^2) in 2D,  1 / (pi h^3) in 3D.   Support radius 2h.
+//   (2 / (3 h) in 1D: the weight along a face of the wall-force sensors, measure/wall_force_sensor.hpp.)
 #pragma once
 
 #include <numbers>
@@ -27,7 +28,8 @@ struct CubicSpline {
         : h(smoothing_length), inv_h(1.0 / smoothing_length), alpha_d(normalisation(smoothing_length)) {}
 
     static Real normalisation(Real h) {
-        if constexpr (Dim == 2) return 10.0 / (7.0 * std::numbers::pi * h * h);
+        if constexpr (Dim == 1) return 2.0 / (3.0 * h);
+        else if constexpr (Dim == 2) return 10.0 / (7.0 * std::numbers::pi * h * h);
         else return 1.0 / (std::numbers::pi * h * h * h);
     }
 

@@ -17,6 +17,12 @@
 
 namespace surge {
 
+// The weight of each fluid particle's contribution: none, for the body's whole force.
+struct Unweighted {
+    template <class V>
+    SURGE_HD V operator()(const V&, const V& contribution) const { return contribution; }
+};
+
 template <int Dim>
 struct BodyForce {
     Index body;        // index in the simulation's bodies
@@ -49,8 +55,10 @@ struct BodyForce {
     // `sim` must be refreshed (its ghosts, and the sources that hold them, belong to the current state). The contributions
     // are evaluated in parallel and summed in particle order, as one thread would: a particle out of reach
     // adds an exact zero, so only those in reach are kept, each thread its own in order.
-    template <class Sim>
-    Vec<Dim> read(const Sim& sim) const {
+    // weight(x_i, contribution) is what particle i adds: its contribution itself, or a sensor's share of
+    // it (measure/wall_force_sensor.hpp).
+    template <class Sim, class Weight = Unweighted>
+    Vec<Dim> read(const Sim& sim, const Weight& weight = {}) const {
         const FluidView<Dim> f = view_of(sim.fluid(), sim.fluid_cells());
         const Neighbourhood<Dim> nb = sim.body_neighbourhood();
         const Index* wall_body = sim.walls().body.data();
@@ -60,7 +68,7 @@ struct BodyForce {
             std::vector<Vec<Dim>>& mine = found[omp_get_thread_num()];
 #pragma omp for schedule(static)
             for (Index i = 0; i < f.n; ++i)
-                if (in_reach(f.x[i])) mine.push_back(contribution(sim.physics(), f, nb, wall_body, i));
+                if (in_reach(f.x[i])) mine.push_back(weight(f.x[i], contribution(sim.physics(), f, nb, wall_body, i)));
         }
         Vec<Dim> force = Vec<Dim>::Zero();
         for (const auto& part : found)  // the static schedule's ranges, in thread order: particle order

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,14 @@ public:
                 // Walls that carry the pressure (Adami dummies) are read on the face itself.
                 const double offset = sim.dummies().x.empty() ? h : 0.0;
                 plan_.pressure.push_back(PressureSensor<Dim>::at(p, offset, scene.density, scene.gravity));
+                if (p.reading == PressureReading::wall_force) {
+                    const std::optional<SensorFace> face = sensor_face(scene, p);  // the scene's check found it
+                    if (!face) throw std::logic_error("pressure sensor " + p.name + ": no wall face");
+                    plan_.pressure.back().wall_force = static_cast<int>(plan_.wall_force.size());
+                    Vec<Dim> x;
+                    for (int a = 0; a < Dim; ++a) x[a] = p.point[a];
+                    plan_.wall_force.push_back(WallForceSensor<Dim>::at(x, *face, h, sim.physics().kernel.support_radius()));
+                }
                 cols.push_back(p.name + " [Pa]");
             }
             add(resume, folder, "pressure", cols);

@@ -25,6 +25,7 @@ struct PressureSensor {
     Vec<Dim> x_s;           // x_w + d n [m]
     double hydrostatic;     // rho0 g d n_z [Pa]
     bool on_face = false;   // d = 0, read over fluid and wall dummies
+    int wall_force = -1;    // >= 0: read instead by the plan's wall_force sensor of that index (measure/sample_plan.hpp)
 
     static PressureSensor at(const PressureSensorSpec& spec, double offset, double rho0, double g) {
         PressureSensor s;

@@ -14,6 +14,7 @@
 #include "measure/pressure_sensor.hpp"
 #include "measure/surge_front.hpp"
 #include "measure/velocity_probe.hpp"
+#include "measure/wall_force_sensor.hpp"
 #include "measure/water_gauge.hpp"
 
 namespace surge {
@@ -22,6 +23,7 @@ template <int Dim>
 struct SamplePlan {
     std::optional<SurgeFrontParams> front;
     std::vector<PressureSensor<Dim>> pressure;
+    std::vector<WallForceSensor<Dim>> wall_force;  // the pressure sensors that read the wall's force
     std::vector<BodyForce<Dim>> forces;
     std::vector<WaterGauge<Dim>> gauges;
     std::vector<VelocityProbe<Dim>> velocity;
@@ -36,7 +38,9 @@ void sample_values(const Sim& sim, const SamplePlan<Dim>& plan, GaugeReader<Dim>
     out.clear();
     if (plan.front) out.push_back(surge_front(f, *plan.front));
     for (const auto& p : plan.pressure)
-        out.push_back(p.on_face ? p.read_on_face(kernel, sim.face_sources()) : p.read(kernel, f));
+        out.push_back(p.wall_force >= 0 ? plan.wall_force[p.wall_force].read(sim)
+                      : p.on_face       ? p.read_on_face(kernel, sim.face_sources())
+                                        : p.read(kernel, f));
     for (const auto& b : plan.forces) {
         const Vec<Dim> F = b.read(sim);
         for (int a = 0; a < Dim; ++a) out.push_back(F[a]);

@@ -4,6 +4,8 @@
 
 #include <sstream>
 
+#include "scene/sensor_face.hpp"
+
 namespace surge {
 
 namespace {
@@ -99,8 +101,16 @@ void check_geometry(const TableReader& top, const Scene& s) {
             if (p[a] < -tol || p[a] > s.tank_size[a] + tol) return false;
         return true;
     };
-    for (const PressureSensorSpec& p : s.measurements.pressure)
+    for (const PressureSensorSpec& p : s.measurements.pressure) {
         if (!inside_tank(p.point)) top.fail("measurements", "pressure sensor '" + p.name + "' at " + fmt(p.point, d) + " is outside the tank");
+        if (p.reading == PressureReading::wall_force && !sensor_face(s, p)) {
+            std::ostringstream m;
+            m << "pressure sensor '" << p.name << "' (reading = \"wall_force\") at " << fmt(p.point, d) << ", normal "
+              << fmt(p.normal, d) << ": expected a point on a wall face (of the tank, not its open top, or of an "
+              << "obstacle) with a normal along an axis into the fluid";
+            top.fail("measurements", m.str());
+        }
+    }
     for (const VelocityProbeSpec& v : s.measurements.velocity)
         if (!inside_tank(v.point)) top.fail("measurements", "velocity probe '" + v.name + "' at " + fmt(v.point, d) + " is outside the tank");
 }

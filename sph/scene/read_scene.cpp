@@ -213,6 +213,7 @@ void read_measurements(TableReader& top, Scene& s) {
         double n2 = 0;
         for (int a = 0; a < d; ++a) n2 += ps.normal[a] * ps.normal[a];
         require(std::abs(n2 - 1.0) < 1e-6, p, "normal", "expected a unit vector pointing into the fluid");
+        if (p.word_or("reading", {"kernel", "wall_force"}, "kernel") == "wall_force") ps.reading = PressureReading::wall_force;
         p.finish();
         ms.pressure.push_back(ps);
     }

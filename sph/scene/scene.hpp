@@ -91,10 +91,16 @@ struct SurgeFrontSpec {
     int min_neighbours = 4; // [-] fewer fluid neighbours: a detached droplet
 };
 
+// How a pressure sensor reads: the kernel interpolation of the fluid's pressure at the wall
+// (measure/pressure_sensor.hpp), or the wall's load, the fluid's force on the face per area around the
+// point (measure/wall_force_sensor.hpp).
+enum class PressureReading { kernel, wall_force };
+
 struct PressureSensorSpec {
     std::string name;
     Point point{};   // [m] on the wall
     Point normal{};  // [-] unit, into the fluid
+    PressureReading reading = PressureReading::kernel;
 };
 
 struct GaugeSpec {
