@@ -39,6 +39,7 @@ struct DeviceSampler {
                 SURGE_LAMBDA(double a, double b) { return a < b ? b : a; }, ws)));
         }
         read_points(plan.pressure, pressure, out, SURGE_LAMBDA(const PressureSensor<Dim>& q) {
+            if (q.wall_force >= 0) return 0.0;  // read below, as a reduction
             return q.on_face ? q.read_on_face(kernel, nb.sources, nb.source_cells) : q.read(kernel, f);
         });
         const std::size_t first = out.size() - plan.pressure.size();

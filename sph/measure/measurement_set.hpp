@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/csv_series.hpp"
 #include "measure/sample_plan.hpp"
+#include "solver/initial_state.hpp"
 #include "scene/scene.hpp"
 
 namespace surge {
@@ -54,9 +55,8 @@ public:
                     const std::optional<SensorFace> face = sensor_face(scene, p);  // the scene's check found it
                     if (!face) throw std::logic_error("pressure sensor " + p.name + ": no wall face");
                     plan_.pressure.back().wall_force = static_cast<int>(plan_.wall_force.size());
-                    Vec<Dim> x;
-                    for (int a = 0; a < Dim; ++a) x[a] = p.point[a];
-                    plan_.wall_force.push_back(WallForceSensor<Dim>::at(x, *face, h, sim.physics().kernel.support_radius()));
+                    plan_.wall_force.push_back(
+                        WallForceSensor<Dim>::at(to_vec<Dim>(p.point), *face, h, sim.physics().kernel.support_radius()));
                 }
                 cols.push_back(p.name + " [Pa]");
             }
