@@ -10,20 +10,21 @@
 // Double2 (solver/pair_both_sides.hpp), so every contribution is bit for bit the per-particle pass's: only
 // the order of the sums differs. What is saved is the pair's geometry, kernel and gradient on the second
 // side, and half the instructions of the terms, the divisions included (bench/README.md).
-// Each thread sums into its own rates (the j side may belong to another thread's particles); they are
-// added up in thread order, so the results are the same on the same thread count and differ by round-off
-// between counts. Each thread takes one contiguous range of particles: equal counts over the cells, and
-// over Verlet lists equal numbers of listed pairs (the rows' lengths differ along the cell order: fewer
-// neighbours at the free surface and the walls), so that neither thread waits long at the end of the pass
-// for the other. A thread's own rates cover only the particles its rows can reach, from its first row up
-// to the largest j they list (over the cells: up to the last particle), and each thread adds up the
-// sums of its own range: apart from the few particles past a range's end that its rows reach, no cache
-// line of rates is written by one core and read by the other (bench/README.md).
+// The rows are split into chunks, contiguous ranges of particles that the threads take in turn as they
+// come free (so a thread slowed by the machine holds the others up for one chunk, not for half the
+// pass); each chunk sums into rates of its own (the j side may belong to another chunk's particles), and
+// they are added up in chunk order. Over Verlet lists the chunks are fixed by the particle count alone,
+// equal numbers of listed pairs each (the rows' lengths differ along the cell order: fewer neighbours at
+// the free surface and the walls), so the results are the same on any thread count; over the cells there
+// is one chunk per thread, equal counts, and the results differ by round-off between counts. A chunk's
+// own rates cover only the particles its rows can reach, from its first row up to the largest j they
+// list (over the cells: up to the last particle) (bench/README.md).
 #pragma once
 
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <vector>
 
 #include "solver/fluid_rates.hpp"
@@ -40,7 +41,7 @@ inline Index equal_pairs_start(const Index* row_start, Index n, int t, int threa
     return static_cast<Index>(std::lower_bound(row_start, row_start + n, share) - row_start);
 }
 
-// One thread's partial rates of particles [first, end), particle j's at data[j - first].
+// One chunk's partial rates of particles [first, end), particle j's at data[j - first].
 template <int Dim>
 struct RatesWindow {
     FluidRates<Dim>* data = nullptr;
@@ -64,7 +65,7 @@ public:
         const Index n = f.size();
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const auto to_the_last = [&](Index) { return n; };  // a row's partners: anywhere after it in the cells around
-        run<What>(phys, f, nb, rates, equal_counts, to_the_last, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
+        run<What>(phys, f, nb, rates, 1, equal_counts, to_the_last, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
             FluidRates<Dim> acc = acc_in;  // a local copy: GCC need not assume that the stores to mine[j] change it
             nb.source_cells.for_each_candidate(pi.x, [&](Index k) {
                 const Index j = origin[k];
@@ -89,7 +90,7 @@ public:
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
         const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
         const auto listed_reach = [&](Index end) { return nb.row_reach[end - 1]; };
-        run<What>(phys, f, nb, rates, equal_pairs, listed_reach, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
+        run<What>(phys, f, nb, rates, listed_chunks_per_thread, equal_pairs, listed_reach, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
             // The row's sums in a local of their own: the ghost and dummy search below takes acc's address,
             // which kept it in memory through the row, a store and a reload per pair.
             FluidRates<Dim> row = acc_in;
@@ -122,14 +123,13 @@ private:
     static bool near_walls(const Neighbourhood<Dim>&, Index) { return true; }
     static bool near_walls(const ListedNeighbourhood<Dim>& nb, Index i) { return nb.near_walls[i]; }
 
-    // The first particle of thread t's range when the n particles are split into equal counts: the ranges
-    // of OpenMP's static schedule.
-    static Index equal_counts(Index n, int t, int threads) {
-        const Index chunk = n / threads, extra = n % threads;
-        return t * chunk + std::min<Index>(t, extra);
+    // The first particle of chunk c's range when the n particles are split into equal counts.
+    static Index equal_counts(Index n, int c, int chunks) {
+        const Index size = n / chunks, extra = n % chunks;
+        return c * size + std::min<Index>(c, extra);
     }
 
-    // Rows begin .. end - 1, each what this thread's partners j < i gave i already plus i's own pairs.
+    // Rows begin .. end - 1, each what this chunk's partners j < i gave i already plus i's own pairs.
     // Flattened, so that the row's body is inlined into the loop: called once a row, it returned its sums
     // through memory (bench/README.md).
     template <class Pairs>
@@ -138,47 +138,87 @@ private:
         for (Index i = begin; i < end; ++i) mine[i] = pairs(i, particle_ref(f, i), f.m[i], mine[i], mine);
     }
 
-    // pairs(i, p_i, m_i, acc, mine) returns acc plus i's pairs, and adds their j sides to this thread's `mine`;
-    // then each thread adds up the threads' sums of its own range in thread order, with the walls and
-    // gravity; a thread whose rows did not reach a particle gives it an exact zero, as if it had summed it.
-    // first(n, t, threads): where thread t's range of particles begins; reach(end): one past the largest
-    // j that rows before `end` pair with.
+    // Over the lists, four chunks a thread: a thread slowed by the machine then costs the others about a
+    // quarter of its share, and the windows' overlaps (each reaches about a column of cells past its
+    // chunk in 2D, a layer in 3D) add little to the zeroing and the adding up. Over the cells a window
+    // reaches the last particle, so more chunks would mean more rates to zero: one a thread.
+    static constexpr int listed_chunks_per_thread = 4;
+
+    // pairs(i, p_i, m_i, acc, mine) returns acc plus i's pairs, and adds their j sides to the chunk's `mine`;
+    // then each chunk's sums of its own range are added up in chunk order, with the walls and gravity, by
+    // the thread that ran its rows. first(n, c, chunks): where chunk c's range of particles begins;
+    // reach(end): one past the largest j that rows before `end` pair with.
+    // Thread t's chunks are t * per_thread .. (t + 1) * per_thread - 1, taken in order; a thread that has
+    // run its own takes the next of the other threads' queues, so on a quiet machine every chunk stays on
+    // its thread (and its cache lines on its core), pass after pass. The sums do not depend on which thread
+    // ran a chunk: the same bits on the same thread count, round-off between counts.
     template <RatesOf What, class NB, class First, class Reach, class Pairs>
     void run(const PhysicsT& phys, const FluidParticles<Dim>& f, const NB& nb, std::vector<FluidRates<Dim>>& rates,
-             First&& first, Reach&& reach, Pairs&& pairs) {
+             int per_thread, First&& first, Reach&& reach, Pairs&& pairs) {
         const Index n = f.size();
-        partial_.resize(omp_get_max_threads());
-        windows_.resize(omp_get_max_threads());
+        const int threads = omp_get_max_threads();
+        const int chunks = threads == 1 ? 1 : threads * per_thread;
+        const int queue_length = chunks / threads;
+        if (partial_.size() < static_cast<std::size_t>(chunks)) partial_.resize(chunks);
+        windows_.resize(chunks);
+        ends_.resize(chunks);
+        ran_by_.resize(chunks);
+        if (next_.size() != static_cast<std::size_t>(threads)) next_ = std::vector<std::atomic<int>>(threads);
+        for (std::atomic<int>& q : next_) q.store(0, std::memory_order_relaxed);
         rates.resize(n);
-#pragma omp parallel
+#pragma omp parallel num_threads(threads)
         {
             const int me = omp_get_thread_num();
-            const int threads = omp_get_num_threads();
-            const Index begin = first(n, me, threads), end = me + 1 == threads ? n : first(n, me + 1, threads);
-            const Index window_end = begin == end ? end : std::max(end, reach(end));
-            std::vector<FluidRates<Dim>>& mine = partial_[me];
-            if (mine.size() < static_cast<std::size_t>(window_end - begin)) mine.resize(window_end - begin);
-            std::fill_n(mine.begin(), window_end - begin, FluidRates<Dim>{});
-            windows_[me] = {mine.data(), begin, window_end};
-            rows(f, begin, end, windows_[me], pairs);
-#pragma omp barrier
-            const FluidRates<Dim> none{};
-            for (Index i = begin; i < end; ++i) {
-                FluidRates<Dim> sum = windows_[0].covers(i) ? windows_[0][i] : none;
-                for (int t = 1; t < threads; ++t) {
-                    const FluidRates<Dim>& r = windows_[t].covers(i) ? windows_[t][i] : none;
-                    sum.dv_dt += r.dv_dt;
-                    sum.drho_dt += r.drho_dt;
-                    sum.xsph_dv += r.xsph_dv;
+            for (int k = 0; k < threads; ++k) {
+                const int queue = (me + k) % threads;
+                for (int c; (c = next_[queue].fetch_add(1, std::memory_order_relaxed)) < queue_length;) {
+                    c += queue * queue_length;
+                    const Index begin = first(n, c, chunks), end = c + 1 == chunks ? n : first(n, c + 1, chunks);
+                    const Index window_end = begin == end ? end : std::max(end, reach(end));
+                    std::vector<FluidRates<Dim>>& mine = partial_[c];
+                    if (mine.size() < static_cast<std::size_t>(window_end - begin)) mine.resize(window_end - begin);
+                    std::fill_n(mine.begin(), window_end - begin, FluidRates<Dim>{});
+                    windows_[c] = {mine.data(), begin, window_end};
+                    ends_[c] = end;
+                    ran_by_[c] = me;
+                    rows(f, begin, end, windows_[c], pairs);
                 }
-                if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, particle_ref(f, i), nb, sum, near_walls(nb, i), i);
-                rates[i] = sum;
             }
+#pragma omp barrier
+            for (int c = 0; c < chunks; ++c)
+                if (ran_by_[c] == me) add_up<What>(phys, f, nb, c, rates);
         }
     }
 
-    std::vector<std::vector<FluidRates<Dim>>> partial_;  // one per thread, over its window
-    std::vector<RatesWindow<Dim>> windows_;               // where each thread's partial rates lie
+    // rates[i] of chunk c's range: the sums of the chunks whose windows cover i, in chunk order (each
+    // earlier chunk whose rows reach i, then c's own), with the walls and gravity.
+    template <RatesOf What, class NB>
+    void add_up(const PhysicsT& phys, const FluidParticles<Dim>& f, const NB& nb, int c, std::vector<FluidRates<Dim>>& rates) const {
+        const Index begin = windows_[c].first, end = ends_[c];
+        int lo = c;
+        for (int b = 0; b < c; ++b)
+            if (windows_[b].end > begin && windows_[b].first < windows_[b].end) { lo = b; break; }
+        for (Index i = begin; i < end; ++i) {
+            int b = lo;
+            while (!windows_[b].covers(i)) ++b;  // c's own window covers i
+            FluidRates<Dim> sum = windows_[b][i];
+            for (++b; b <= c; ++b) {
+                if (!windows_[b].covers(i)) continue;
+                const FluidRates<Dim>& r = windows_[b][i];
+                sum.dv_dt += r.dv_dt;
+                sum.drho_dt += r.drho_dt;
+                sum.xsph_dv += r.xsph_dv;
+            }
+            if constexpr (What == RatesOf::all) add_walls_and_gravity(phys, particle_ref(f, i), nb, sum, near_walls(nb, i), i);
+            rates[i] = sum;
+        }
+    }
+
+    std::vector<std::vector<FluidRates<Dim>>> partial_;  // one per chunk, over its window
+    std::vector<RatesWindow<Dim>> windows_;               // where each chunk's partial rates lie
+    std::vector<Index> ends_;                             // one past the last row of each chunk
+    std::vector<int> ran_by_;                             // the thread that ran each chunk's rows
+    std::vector<std::atomic<int>> next_;                  // each thread's queue: its next chunk
 };
 
 }  // namespace surge
