@@ -75,8 +75,10 @@ ResourceEstimate estimate_resources(const Scene& s) {
     const double per_particle = d == 2 ? bytes_per_particle_2d : bytes_per_particle_3d;
     e.bytes = fixed_bytes + per_particle * e.fluid_particles + bytes_per_surface_particle * e.boundary_particles +
               bytes_per_cell * e.cells;
-    // Pairs evaluated once: each thread sums into rates of its own for the particles its rows reach, at most
-    // every particle (solver/pairwise_rates.hpp).
+    // Pairs evaluated once: each chunk of rows sums into rates of its own for the particles its rows reach
+    // (solver/pairwise_rates.hpp). Over the cells, one chunk a thread reaching to the last particle: at most
+    // every particle a thread. Over the lists, four chunks a thread, whose windows are their own rows and
+    // the column (2D) or layer (3D) of cells past them: less than that at the particle counts runs use.
     if (s.neighbours.pair_evaluation == PairEvaluation::once)
         e.bytes += e.fluid_particles * omp_get_max_threads() * double(d == 2 ? sizeof(FluidRates<2>) : sizeof(FluidRates<3>));
     // Verlet lists (solver/verlet_lists.hpp): a row of the lattice's neighbours within 2h + skin and its
