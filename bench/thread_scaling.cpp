@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <vector>
 
@@ -66,6 +67,13 @@ int main(int argc, char** argv) {
     }
     if (threads[0] < 1 || threads[1] < 1) {
         std::cerr << "surge_thread_scaling: error: --threads expects two counts of at least 1\n";
+        return 2;
+    }
+
+    std::error_code ec;
+    if (!overwrite && std::filesystem::exists(output, ec) && !std::filesystem::is_empty(output, ec)) {
+        std::cerr << "surge_thread_scaling: error: --output " << output
+                  << ": the folder is not empty; pass --overwrite to replace an earlier run's results, or choose another folder\n";
         return 2;
     }
 
