@@ -10,15 +10,15 @@
 // Double2 (solver/pair_both_sides.hpp), so every contribution is bit for bit the per-particle pass's: only
 // the order of the sums differs. What is saved is the pair's geometry, kernel and gradient on the second
 // side, and half the instructions of the terms, the divisions included (bench/README.md).
-// The rows are split into chunks, contiguous ranges of particles that the threads take in turn as they
-// come free (so a thread slowed by the machine holds the others up for one chunk, not for half the
-// pass); each chunk sums into rates of its own (the j side may belong to another chunk's particles), and
-// they are added up in chunk order. Over Verlet lists the chunks are fixed by the particle count alone,
-// equal numbers of listed pairs each (the rows' lengths differ along the cell order: fewer neighbours at
-// the free surface and the walls), so the results are the same on any thread count; over the cells there
-// is one chunk per thread, equal counts, and the results differ by round-off between counts. A chunk's
-// own rates cover only the particles its rows can reach, from its first row up to the largest j they
-// list (over the cells: up to the last particle) (bench/README.md).
+// The rows are split into chunks, contiguous ranges of particles: over Verlet lists four a thread with
+// equal numbers of listed pairs (the rows' lengths differ along the cell order: fewer neighbours at the
+// free surface and the walls), over the cells one a thread with equal counts. Each thread runs its own
+// chunks, then takes those left in the other threads' queues, so a thread slowed by the machine holds
+// the others up for one chunk, not for half the pass. Each chunk sums into rates of its own (the j side
+// may belong to another chunk's particles), over only the particles its rows can reach, from its first
+// row up to the largest j they list (over the cells: up to the last particle), and the chunks' sums are
+// added up in chunk order: the results are the same on the same thread count whichever thread ran a
+// chunk, and differ by round-off between counts (bench/README.md).
 #pragma once
 
 #include <omp.h>
@@ -33,11 +33,11 @@
 
 namespace surge {
 
-// The first particle of thread t's range when rows row_start[0 .. n] are split into `threads` contiguous
-// ranges of equal numbers of entries: the first row that starts at or after t / threads of them
-// (0 for t = 0; a range can be empty, and holds at most one row more than its share).
-inline Index equal_pairs_start(const Index* row_start, Index n, int t, int threads) {
-    const long long share = static_cast<long long>(row_start[n]) * t / threads;
+// The first particle of chunk c's range when rows row_start[0 .. n] are split into `chunks` contiguous
+// ranges of equal numbers of entries: the first row that starts at or after c / chunks of them
+// (0 for c = 0; a range can be empty, and holds at most one row more than its share).
+inline Index equal_pairs_start(const Index* row_start, Index n, int c, int chunks) {
+    const long long share = static_cast<long long>(row_start[n]) * c / chunks;
     return static_cast<Index>(std::lower_bound(row_start, row_start + n, share) - row_start);
 }
 
@@ -88,7 +88,7 @@ public:
     void evaluate(const PhysicsT& phys, const FluidParticles<Dim>& f, const ListedNeighbourhood<Dim>& nb,
                   std::vector<FluidRates<Dim>>& rates) {
         const Real support2 = phys.kernel.support_radius() * phys.kernel.support_radius();
-        const auto equal_pairs = [&](Index n, int t, int threads) { return equal_pairs_start(nb.row_start, n, t, threads); };
+        const auto equal_pairs = [&](Index n, int c, int chunks) { return equal_pairs_start(nb.row_start, n, c, chunks); };
         const auto listed_reach = [&](Index end) { return nb.row_reach[end - 1]; };
         run<What>(phys, f, nb, rates, listed_chunks_per_thread, equal_pairs, listed_reach, [&](Index i, const ParticleRef<Dim>& pi, Real m_i, const FluidRates<Dim>& acc_in, auto& mine) __attribute__((flatten)) {
             // The row's sums in a local of their own: the ghost and dummy search below takes acc's address,
